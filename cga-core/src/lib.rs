@@ -1,0 +1,95 @@
+//! Conformal geometric algebra as fast as hand-written scalar code.
+//!
+//! Write an algorithm in GA notation inside [`cga!`]; at compile time the macro infers which
+//! blades every sub-expression can have, rejects grade mistakes with an error on the faulty
+//! expression, cancels zero terms exactly and expands the whole block to straight-line
+//! scalar arithmetic. The results are the typed blades of this crate ([`Sphere`],
+//! [`Circle`], [`Line`], [`Rotor`], …), which convert to `glam` types.
+//!
+//! ```
+//! use cga_core::{cga, Circle};
+//!
+//! let (x, y, z, l1, l2) = (1.1f32, 1.1, 1.1, 1.4, 1.3);
+//! let c: Circle<f32> = cga! {
+//!     let pw = up(x, y, z);
+//!     let s1 = pw - 0.5 * l2 * l2 * einf;   // sphere about the wrist
+//!     let s2 = e0 - 0.5 * l1 * l1 * einf;   // sphere about the shoulder
+//!     let c_e: Circle = s1 ^ s2;            // typed let: checked at compile time
+//!     c_e
+//! };
+//! // The paper's Maple result: C_e has 0.5·(|pw|² + L1² − L2²) on e45, i.e. −… on e0inf.
+//! let expected = -0.5 * (3.0 * 1.1f32 * 1.1 + 1.4 * 1.4 - 1.3 * 1.3);
+//! assert!((c.e0inf - expected).abs() < 1e-6);
+//! ```
+//!
+//! The language reference (operators, precedence, functions, types and their blades) is in
+//! the repository's README. [`Multivector`] is a dense, run-time reference implementation of
+//! the same algebra, used as the tests' oracle.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+// Lets the macro's `::cga_core::…` paths resolve inside this crate's own tests.
+extern crate self as cga_core;
+
+mod expansion;
+mod glam_conversions;
+mod multivector;
+mod named;
+mod scalar;
+
+pub use expansion::{Expansion, OperationCount};
+pub use multivector::Multivector;
+pub use named::{Circle, Line, NamedType, OriginSphere, Plane, Point, PointPair, Rotor, Sphere, Vector};
+pub use scalar::Scalar;
+
+/// A block of conformal geometric algebra, expanded at compile time to scalar arithmetic.
+///
+/// The block is a list of `let` statements and a final value (or a tuple of values).
+/// Free names are Rust scalars (`f32`/`f64`) from the surrounding code; values of a named
+/// type enter through a typed let, `let s: Sphere = s_rust;`. See the README for the full
+/// language.
+///
+/// ```
+/// use cga_core::{cga, Rotor};
+/// let angle = 0.3f64;
+/// let r: Rotor<f64> = cga! { cos(0.5 * angle) - sin(0.5 * angle) * e12 };
+/// let q = glam::DQuat::from(r);
+/// assert!(q.abs_diff_eq(glam::DQuat::from_rotation_z(angle), 1e-15));
+/// ```
+pub use cga_macros::cga;
+
+/// The expansion of a `cga!` block as data: its generated source and operation counts.
+///
+/// The block is checked exactly as `cga!` checks it, but nothing runs: its free names need
+/// not exist. See [`Expansion`].
+pub use cga_macros::cga_expansion;
+
+#[doc(hidden)]
+pub use cga_macros::__layouts;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn layout_of<T: NamedType>() -> (&'static str, &'static [&'static str]) {
+        (T::NAME, T::FIELDS)
+    }
+
+    #[test]
+    fn structs_have_the_macros_layouts() {
+        let ours = [
+            layout_of::<OriginSphere<f32>>(),
+            layout_of::<Vector<f32>>(),
+            layout_of::<Point<f32>>(),
+            layout_of::<Rotor<f32>>(),
+            layout_of::<Sphere<f32>>(),
+            layout_of::<Plane<f32>>(),
+            layout_of::<Line<f32>>(),
+            layout_of::<Circle<f32>>(),
+            layout_of::<PointPair<f32>>(),
+            layout_of::<Multivector<f32>>(),
+        ];
+        let macros: Vec<(&str, &[&str])> = __layouts!().iter().copied().filter(|(name, _)| *name != "Scalar").collect();
+        assert_eq!(macros, ours.to_vec());
+    }
+}

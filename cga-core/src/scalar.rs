@@ -1,0 +1,69 @@
+//! The scalar types the generated code is generic over.
+
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A real scalar type usable in `cga!` blocks: `f32`, `f64`, or a SIMD lane type that
+/// provides the same operations lane by lane.
+///
+/// The code `cga!` generates is a function generic over `T: Scalar`, so a block works the
+/// same in `f32`, in `f64` and inside your own generic functions:
+///
+/// ```
+/// use cga_core::{cga, Scalar};
+///
+/// fn squared_distance<T: Scalar>(ax: T, ay: T, az: T, bx: T, by: T, bz: T) -> T {
+///     cga! { -2.0 * (up(ax, ay, az) << up(bx, by, bz)) }
+/// }
+/// assert_eq!(squared_distance(0.0f32, 0.0, 0.0, 3.0, 4.0, 0.0), 25.0);
+/// assert_eq!(squared_distance(1.0f64, 1.0, 1.0, 1.0, 1.0, 3.0), 4.0);
+/// ```
+pub trait Scalar:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+{
+    /// Converts a constant of the block (computed exactly, then rounded to `f64`).
+    fn from_f64(value: f64) -> Self;
+    /// The square root.
+    fn sqrt(self) -> Self;
+    /// The absolute value.
+    fn abs(self) -> Self;
+    /// `1` for positive values and `+0`, `-1` for negative values and `-0` (Rust's `signum`).
+    fn signum(self) -> Self;
+    /// The sine (radians).
+    fn sin(self) -> Self;
+    /// The cosine (radians).
+    fn cos(self) -> Self;
+}
+
+macro_rules! float_scalar {
+    ($t:ty) => {
+        impl Scalar for $t {
+            #[inline(always)]
+            fn from_f64(value: f64) -> Self {
+                value as $t
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                <$t>::sqrt(self)
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                <$t>::abs(self)
+            }
+            #[inline(always)]
+            fn signum(self) -> Self {
+                <$t>::signum(self)
+            }
+            #[inline(always)]
+            fn sin(self) -> Self {
+                <$t>::sin(self)
+            }
+            #[inline(always)]
+            fn cos(self) -> Self {
+                <$t>::cos(self)
+            }
+        }
+    };
+}
+
+float_scalar!(f32);
+float_scalar!(f64);

@@ -1,0 +1,437 @@
+//! Syntax tree → sparse symbolic multivectors. Every name is evaluated once to a
+//! [`Multivector`] whose coefficients are polynomials over the Rust inputs, so zero terms
+//! vanish exactly and the checks of [`crate::infer`] see the true blade sets.
+
+use std::collections::HashMap;
+
+use proc_macro2::TokenStream;
+use quote::{format_ident, ToTokens};
+use syn::Ident;
+
+use crate::algebra::{Multivector, Product};
+use crate::blade::{self, Lookup, NullBlade};
+use crate::infer;
+use crate::parse::{BinaryOp, Block, Errors, Expr, ExprKind};
+use crate::polynomial::{Atom, Atoms, Polynomial, Rational};
+use crate::types::{self, NamedType};
+
+/// Coefficients with more terms than this are cut into a named temporary before they enter
+/// a product, which keeps the symbolic work of any block bounded.
+pub const CUT_TERMS: usize = 48;
+
+/// A Rust value the block reads: a parameter of the generated function.
+pub struct Input {
+    /// The parameter's name inside the generated function.
+    pub param: Ident,
+    /// What the caller passes (the user's identifier or place, with its span).
+    pub argument: TokenStream,
+    pub ty: &'static NamedType,
+}
+
+/// One value of the block's tail, laid out as its type's fields.
+pub struct Output {
+    pub ty: &'static NamedType,
+    pub fields: Vec<Polynomial>,
+}
+
+/// The symbolic result of a whole block.
+pub struct Expansion {
+    pub atoms: Atoms,
+    pub inputs: Vec<Input>,
+    pub outputs: Vec<Output>,
+    /// True for a tuple tail.
+    pub tuple: bool,
+}
+
+enum Binding {
+    Value { value: Multivector, ty: Option<&'static NamedType> },
+    /// The binding's definition had an error (already reported); uses stay silent.
+    Poisoned,
+}
+
+struct Expander {
+    atoms: Atoms,
+    inputs: Vec<Input>,
+    /// Input index by the Rust text of its argument.
+    input_index: HashMap<String, usize>,
+    bindings: HashMap<String, Binding>,
+    errors: Errors,
+}
+
+/// `up(x) = x + ½|x|² einf + e0`.
+pub fn up(coordinates: &[Polynomial], atoms: &Atoms) -> Multivector {
+    let square = coordinates.iter().fold(Polynomial::zero(), |acc, c| acc.add(&c.mul(c, atoms)));
+    let mut null = vec![
+        (NullBlade::ORIGIN, Polynomial::constant(Rational::ONE)),
+        (NullBlade::INFINITY, square.scale(Rational::new(1, 2))),
+    ];
+    for (i, c) in coordinates.iter().enumerate() {
+        null.push((NullBlade { euclidean: 1 << i, ..NullBlade::SCALAR }, c.clone()));
+    }
+    blade::from_null_basis(null)
+}
+
+const FUNCTIONS: &str = "dual, reverse, grade, scalar, up, sqrt, abs, signum, sin, cos, norm, inverse";
+
+/// Evaluates a parsed block.
+pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
+    let mut expander = Expander {
+        atoms: Atoms::default(),
+        inputs: Vec::new(),
+        input_index: HashMap::new(),
+        bindings: HashMap::new(),
+        errors: Errors::default(),
+    };
+    for statement in &block.statements {
+        let name = statement.name.to_string();
+        if !matches!(blade::lookup(&name), Lookup::NotABlade) {
+            expander.errors.spanned(&statement.name, format!("`{name}` is a blade name and cannot be rebound"));
+            continue;
+        }
+        let binding = expander.evaluate_let(statement.ty.as_ref(), &statement.value);
+        expander.bindings.insert(name, binding);
+    }
+    let mut outputs = Vec::new();
+    for value in &block.tail {
+        if let Some(output) = expander.evaluate_tail(value) {
+            outputs.push(output);
+        }
+    }
+    let Expander { atoms, inputs, mut errors, .. } = expander;
+    if outputs.len() != block.tail.len() && errors.is_empty() {
+        // A failed value always reports why; this only guards against a silent failure.
+        errors.spanned(&block.tail_tokens, "the block's value could not be computed");
+    }
+    errors.into_result()?;
+    Ok(Expansion { atoms, inputs, outputs, tuple: block.tail.len() > 1 })
+}
+
+impl Expander {
+    fn evaluate_let(&mut self, ty: Option<&Ident>, value: &Expr) -> Binding {
+        let Some(ty) = ty else {
+            return match self.evaluate(value) {
+                Some(value) => Binding::Value { value, ty: None },
+                None => Binding::Poisoned,
+            };
+        };
+        let Some(named) = types::named_type(&ty.to_string()) else {
+            let known: Vec<&str> = types::NAMED_TYPES.iter().map(|t| t.name).collect();
+            self.errors.spanned(ty, format!("unknown cga! type `{ty}`; the types are {}", known.join(", ")));
+            self.evaluate(value);
+            return Binding::Poisoned;
+        };
+        // `let s: Sphere = s_rust;` with `s_rust` from Rust: a typed input.
+        if let ExprKind::Name(name) = &value.kind {
+            let text = name.to_string();
+            if !self.bindings.contains_key(&text) && matches!(blade::lookup(&text), Lookup::NotABlade) {
+                return match self.input(name.to_token_stream(), Some(name), named) {
+                    Some(value) => Binding::Value { value, ty: Some(named) },
+                    None => Binding::Poisoned,
+                };
+            }
+        }
+        let Some(result) = self.evaluate(value) else {
+            return Binding::Poisoned;
+        };
+        if let Err(message) = infer::check_fits(named, &result, &self.atoms) {
+            self.errors.spanned(&value.tokens, message);
+        }
+        Binding::Value { value: result, ty: Some(named) }
+    }
+
+    fn evaluate_tail(&mut self, value: &Expr) -> Option<Output> {
+        let declared = match &value.kind {
+            ExprKind::Name(name) => match self.bindings.get(&name.to_string()) {
+                Some(Binding::Value { ty, .. }) => *ty,
+                _ => None,
+            },
+            _ => None,
+        };
+        let result = self.evaluate(value)?;
+        let ty = match declared.or_else(|| infer::narrowest(&result, &self.atoms)) {
+            Some(ty) => ty,
+            None => {
+                self.errors.spanned(
+                    &value.tokens,
+                    format!(
+                        "no named type holds this value (blades {}); bind it with a typed let, \
+                         `let m: Multivector = …;`, and return `m`",
+                        infer::blade_names(&result).join(" ")
+                    ),
+                );
+                return None;
+            }
+        };
+        Some(Output { ty, fields: ty.output_fields(&result) })
+    }
+
+    /// Registers (or finds) a Rust input and returns its symbolic value.
+    fn input(&mut self, argument: TokenStream, ident: Option<&Ident>, ty: &'static NamedType) -> Option<Multivector> {
+        let key = argument.to_string();
+        let index = match self.input_index.get(&key) {
+            Some(&index) => {
+                let existing = self.inputs[index].ty;
+                if existing.name != ty.name {
+                    self.errors.spanned(
+                        &argument,
+                        format!("`{key}` is read as a {} here but as a {} earlier in the block", ty.name, existing.name),
+                    );
+                    return None;
+                }
+                index
+            }
+            None => {
+                let index = self.inputs.len();
+                let param = match ident {
+                    Some(ident) => ident.clone(),
+                    None => format_ident!("input_{}", index),
+                };
+                self.inputs.push(Input { param, argument, ty });
+                self.input_index.insert(key, index);
+                index
+            }
+        };
+        Some(self.inputs[index].ty.input_value(index, &mut self.atoms))
+    }
+
+    fn evaluate(&mut self, expr: &Expr) -> Option<Multivector> {
+        let value = match &expr.kind {
+            ExprKind::Number(value) => Multivector::scalar(Polynomial::constant(*value)),
+            ExprKind::Name(name) => return self.name(name),
+            ExprKind::RustValue(place) => return self.input(place.to_token_stream(), None, types::scalar_type()),
+            ExprKind::Negate(inner) => self.evaluate(inner)?.neg(),
+            ExprKind::Binary(op, left, right) => {
+                let (left_value, right_value) = (self.evaluate(left), self.evaluate(right));
+                let (left_value, right_value) = (left_value?, right_value?);
+                self.binary(*op, left_value, right_value, right)?
+            }
+            ExprKind::Call(name, arguments) => self.call(name, arguments, expr)?,
+        };
+        if value.has_overflow() {
+            self.errors.spanned(
+                &expr.tokens,
+                "the exact rational arithmetic of this expression's constants overflowed; \
+                 pass the long constants in as Rust variables",
+            );
+            return None;
+        }
+        Some(value)
+    }
+
+    fn name(&mut self, name: &Ident) -> Option<Multivector> {
+        let text = name.to_string();
+        match self.bindings.get(&text) {
+            Some(Binding::Value { value, .. }) => return Some(value.clone()),
+            Some(Binding::Poisoned) => return None,
+            None => {}
+        }
+        match blade::lookup(&text) {
+            Lookup::Blade(blade) => Some(blade.value()),
+            Lookup::Invalid(message) => {
+                self.errors.spanned(name, message);
+                None
+            }
+            Lookup::NotABlade => self.input(name.to_token_stream(), Some(name), types::scalar_type()),
+        }
+    }
+
+    /// Cuts coefficients too large to multiply symbolically into named temporaries.
+    fn bounded(&mut self, value: Multivector) -> Multivector {
+        if value.largest_coefficient() <= CUT_TERMS {
+            return value;
+        }
+        let atoms = &mut self.atoms;
+        value.map(|_, p| if p.len() > CUT_TERMS { Polynomial::atom(atoms.intern(Atom::Cut(p.clone()))) } else { p.clone() })
+    }
+
+    fn product(&mut self, left: Multivector, right: Multivector, kind: Product) -> Multivector {
+        let (left, right) = (self.bounded(left), self.bounded(right));
+        left.product(&right, kind, &self.atoms)
+    }
+
+    fn binary(&mut self, op: BinaryOp, left: Multivector, right: Multivector, right_expr: &Expr) -> Option<Multivector> {
+        Some(match op {
+            BinaryOp::Add => left.add(&right),
+            BinaryOp::Subtract => left.sub(&right),
+            BinaryOp::Geometric => self.product(left, right, Product::Geometric),
+            BinaryOp::Outer => self.product(left, right, Product::Outer),
+            BinaryOp::LeftContraction => self.product(left, right, Product::LeftContraction),
+            BinaryOp::Divide => {
+                let divisor = self.scalar_argument(&right, "`/`", right_expr)?;
+                self.divide(left, divisor, right_expr)?
+            }
+        })
+    }
+
+    fn scalar_argument(&mut self, value: &Multivector, what: &str, expr: &Expr) -> Option<Polynomial> {
+        match infer::require_scalar(value, what) {
+            Ok(scalar) => Some(scalar),
+            Err(message) => {
+                self.errors.spanned(&expr.tokens, message);
+                None
+            }
+        }
+    }
+
+    fn divide(&mut self, value: Multivector, divisor: Polynomial, divisor_expr: &Expr) -> Option<Multivector> {
+        if divisor.is_zero() {
+            self.errors.spanned(&divisor_expr.tokens, "division by a value that is exactly 0");
+            return None;
+        }
+        let inverse = match divisor.single_term_recip() {
+            Some(inverse) => inverse,
+            None => {
+                let cut = self.atoms.intern(Atom::Cut(divisor));
+                Polynomial::term(vec![(cut, -1)], Rational::ONE)
+            }
+        };
+        Some(value.scale(&inverse, &self.atoms))
+    }
+
+    fn call(&mut self, name: &Ident, arguments: &[Expr], call: &Expr) -> Option<Multivector> {
+        let function = name.to_string();
+        let arity = match function.as_str() {
+            "grade" => 2,
+            "up" if arguments.len() == 1 => 1,
+            "up" => 3,
+            "dual" | "reverse" | "scalar" | "sqrt" | "abs" | "signum" | "sin" | "cos" | "norm" | "inverse" => 1,
+            _ => {
+                self.errors.spanned(name, format!("unknown cga! function `{function}`; the functions are {FUNCTIONS}"));
+                return None;
+            }
+        };
+        if arguments.len() != arity {
+            let expected = if function == "up" {
+                "3 (x, y, z) or 1 (a Vector)".to_string()
+            } else {
+                arity.to_string()
+            };
+            self.errors.spanned(
+                &call.tokens,
+                format!("`{function}` takes {expected} argument(s), but {} were given", arguments.len()),
+            );
+            return None;
+        }
+        if function == "grade" {
+            return self.grade(&arguments[0], &arguments[1]);
+        }
+        let values: Vec<Option<Multivector>> = arguments.iter().map(|a| self.evaluate(a)).collect();
+        let values: Vec<Multivector> = values.into_iter().collect::<Option<_>>()?;
+        let argument = &arguments[0];
+        let x = values[0].clone();
+        Some(match function.as_str() {
+            "dual" => x.dual(&self.atoms),
+            "reverse" => x.reverse(),
+            "scalar" => x.grade_part(0),
+            "up" => {
+                let coordinates = if values.len() == 3 {
+                    let mut coordinates = Vec::new();
+                    for (value, expr) in values.iter().zip(arguments) {
+                        coordinates.push(self.scalar_argument(value, "`up(x, y, z)`", expr)?);
+                    }
+                    coordinates
+                } else {
+                    let vector = types::named_type("Vector")?;
+                    if let Err(message) = infer::check_fits(vector, &x, &self.atoms) {
+                        self.errors.spanned(&argument.tokens, format!("`up(v)` needs a Vector: {message}"));
+                        return None;
+                    }
+                    (0..3).map(|i| x.coefficient(1 << i)).collect()
+                };
+                up(&coordinates, &self.atoms)
+            }
+            "sqrt" => {
+                let s = self.scalar_argument(&x, "`sqrt`", argument)?;
+                Multivector::scalar(self.sqrt(s, argument)?)
+            }
+            "abs" => {
+                let s = self.scalar_argument(&x, "`abs`", argument)?;
+                Multivector::scalar(self.abs(s))
+            }
+            "signum" => {
+                let s = self.scalar_argument(&x, "`signum`", argument)?;
+                Multivector::scalar(match s.as_constant() {
+                    // Rust's `signum(0.0)` is 1.
+                    Some(c) => Polynomial::constant(if c.is_negative() { Rational::ONE.neg() } else { Rational::ONE }),
+                    None => Polynomial::atom(self.atoms.intern(Atom::Signum(s))),
+                })
+            }
+            "sin" | "cos" => {
+                let s = self.scalar_argument(&x, &format!("`{function}`"), argument)?;
+                Multivector::scalar(match (s.is_zero(), function.as_str()) {
+                    (true, "sin") => Polynomial::zero(),
+                    (true, _) => Polynomial::constant(Rational::ONE),
+                    (false, "sin") => Polynomial::atom(self.atoms.intern(Atom::Sin(s))),
+                    (false, _) => Polynomial::atom(self.atoms.intern(Atom::Cos(s))),
+                })
+            }
+            "norm" => {
+                let square = self.product(x.clone(), x.reverse(), Product::Scalar).coefficient(0);
+                let magnitude = self.abs(square);
+                Multivector::scalar(self.sqrt(magnitude, argument)?)
+            }
+            "inverse" => {
+                let square = self.product(x.clone(), x.reverse(), Product::Geometric);
+                let Some(norm) = square.as_scalar() else {
+                    self.errors.spanned(
+                        &argument.tokens,
+                        format!(
+                            "`inverse` needs a blade or versor (x * reverse(x) a scalar), but x * reverse(x) \
+                             here has the blades {}",
+                            infer::blade_names(&square).join(" ")
+                        ),
+                    );
+                    return None;
+                };
+                if norm.is_zero() {
+                    self.errors.spanned(
+                        &argument.tokens,
+                        "this value is not invertible: x * reverse(x) is exactly 0 (a null vector or blade)",
+                    );
+                    return None;
+                }
+                self.divide(x.reverse(), norm, argument)?
+            }
+            _ => return None,
+        })
+    }
+
+    fn grade(&mut self, value: &Expr, k: &Expr) -> Option<Multivector> {
+        let x = self.evaluate(value);
+        let grade = match &k.kind {
+            ExprKind::Number(n) => (0..=5).find(|&g| *n == Rational::integer(g as i128)),
+            _ => None,
+        };
+        let Some(grade) = grade else {
+            self.errors.spanned(&k.tokens, "the grade in `grade(x, k)` must be an integer literal from 0 to 5");
+            return None;
+        };
+        Some(x?.grade_part(grade))
+    }
+
+    fn sqrt(&mut self, s: Polynomial, expr: &Expr) -> Option<Polynomial> {
+        if let Some(c) = s.as_constant() {
+            if c.is_negative() {
+                self.errors.spanned(&expr.tokens, format!("`sqrt` of the negative constant {c:?}"));
+                return None;
+            }
+            if let Some(root) = c.exact_sqrt() {
+                return Some(Polynomial::constant(root));
+            }
+        }
+        Some(Polynomial::atom(self.atoms.intern(Atom::Sqrt(s))))
+    }
+
+    fn abs(&mut self, s: Polynomial) -> Polynomial {
+        if let Some(c) = s.as_constant() {
+            return Polynomial::constant(c.abs());
+        }
+        if s.is_nonnegative(&self.atoms) {
+            return s;
+        }
+        if s.neg().is_nonnegative(&self.atoms) {
+            return s.neg();
+        }
+        Polynomial::atom(self.atoms.intern(Atom::Abs(s)))
+    }
+}

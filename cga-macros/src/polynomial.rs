@@ -1,0 +1,502 @@
+//! Symbolic coefficients: exact rationals, Laurent polynomials over atoms, and the rewrite
+//! facts that keep them small.
+//!
+//! Every coefficient of a symbolic multivector is a [`Polynomial`]. Its variables are
+//! [`Atom`]s: a Rust input (`x`, `s.e1`) or an opaque function of an earlier polynomial
+//! (`sqrt(P)`, `sin(P)`, a named cut of a large `P`). Atoms carry the facts the design notes
+//! call for (`√P·√P = P`, `sign² = 1`, `sin² = 1 − cos²`, `|P|² = P²`), applied every time a
+//! product creates a square, so cancellations across the whole block are found exactly.
+
+use std::collections::btree_map::Entry;
+use std::collections::{BTreeMap, HashMap};
+use std::fmt;
+
+/// An exact rational number. `den == 0` marks a value whose arithmetic overflowed `i128`;
+/// it is never zero and never one, and the expander reports it as an error.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Rational {
+    num: i128,
+    den: i128,
+}
+
+fn gcd(mut a: i128, mut b: i128) -> i128 {
+    a = a.abs();
+    b = b.abs();
+    while b != 0 {
+        let r = a % b;
+        a = b;
+        b = r;
+    }
+    a
+}
+
+impl Rational {
+    pub const ZERO: Rational = Rational { num: 0, den: 1 };
+    pub const ONE: Rational = Rational { num: 1, den: 1 };
+    pub const OVERFLOW: Rational = Rational { num: 0, den: 0 };
+
+    /// `num / den`, reduced; `OVERFLOW` for a zero denominator.
+    pub fn new(num: i128, den: i128) -> Rational {
+        if den == 0 {
+            return Rational::OVERFLOW;
+        }
+        let g = gcd(num, den).max(1);
+        let sign = if den < 0 { -1 } else { 1 };
+        match ((num / g).checked_mul(sign), (den / g).checked_mul(sign)) {
+            (Some(num), Some(den)) => Rational { num, den },
+            _ => Rational::OVERFLOW,
+        }
+    }
+
+    pub fn integer(n: i128) -> Rational {
+        Rational { num: n, den: 1 }
+    }
+
+    pub fn is_zero(self) -> bool {
+        self.num == 0 && self.den != 0
+    }
+
+    pub fn is_one(self) -> bool {
+        self == Rational::ONE
+    }
+
+    pub fn is_overflow(self) -> bool {
+        self.den == 0
+    }
+
+    pub fn is_negative(self) -> bool {
+        self.num < 0
+    }
+
+    pub fn abs(self) -> Rational {
+        Rational {
+            num: self.num.abs(),
+            den: self.den,
+        }
+    }
+
+    fn combine(self, other: Rational, op: impl Fn(i128, i128, i128, i128) -> Option<(i128, i128)>) -> Rational {
+        if self.is_overflow() || other.is_overflow() {
+            return Rational::OVERFLOW;
+        }
+        match op(self.num, self.den, other.num, other.den) {
+            Some((n, d)) => Rational::new(n, d),
+            None => Rational::OVERFLOW,
+        }
+    }
+
+    pub fn add(self, other: Rational) -> Rational {
+        self.combine(other, |a, b, c, d| {
+            let g = gcd(b, d);
+            let (b_g, d_g) = (b / g, d / g);
+            Some((a.checked_mul(d_g)?.checked_add(c.checked_mul(b_g)?)?, b_g.checked_mul(d)?))
+        })
+    }
+
+    pub fn neg(self) -> Rational {
+        Rational {
+            num: -self.num,
+            den: self.den,
+        }
+    }
+
+    pub fn sub(self, other: Rational) -> Rational {
+        self.add(other.neg())
+    }
+
+    pub fn mul(self, other: Rational) -> Rational {
+        self.combine(other, |a, b, c, d| {
+            let (g1, g2) = (gcd(a, d).max(1), gcd(c, b).max(1));
+            Some(((a / g1).checked_mul(c / g2)?, (b / g2).checked_mul(d / g1)?))
+        })
+    }
+
+    /// `1 / self`; `None` for zero.
+    pub fn recip(self) -> Option<Rational> {
+        if self.is_zero() {
+            None
+        } else {
+            Some(Rational::new(self.den, self.num))
+        }
+    }
+
+    pub fn pow(self, exponent: u32) -> Rational {
+        (0..exponent).fold(Rational::ONE, |acc, _| acc.mul(self))
+    }
+
+    pub fn to_f64(self) -> f64 {
+        self.num as f64 / self.den as f64
+    }
+
+    /// The exact square root when numerator and denominator are perfect squares.
+    pub fn exact_sqrt(self) -> Option<Rational> {
+        fn isqrt(n: i128) -> Option<i128> {
+            if n < 0 {
+                return None;
+            }
+            let mut r = (n as f64).sqrt() as i128;
+            while r > 0 && r.checked_mul(r).is_none_or(|sq| sq > n) {
+                r -= 1;
+            }
+            while (r + 1).checked_mul(r + 1).is_some_and(|sq| sq <= n) {
+                r += 1;
+            }
+            (r * r == n).then_some(r)
+        }
+        if self.is_overflow() {
+            return None;
+        }
+        Some(Rational::new(isqrt(self.num)?, isqrt(self.den)?))
+    }
+
+    /// Parses a Rust numeric literal's digits (`2`, `0.5`, `1e-3`, `1_000.25`) exactly.
+    pub fn parse_decimal(text: &str) -> Option<Rational> {
+        let text: String = text.chars().filter(|&c| c != '_').collect();
+        let (mantissa, exponent) = match text.find(['e', 'E']) {
+            Some(at) => (&text[..at], text[at + 1..].parse::<i32>().ok()?),
+            None => (&text[..], 0),
+        };
+        let (whole, fraction) = match mantissa.find('.') {
+            Some(at) => (&mantissa[..at], &mantissa[at + 1..]),
+            None => (mantissa, ""),
+        };
+        if whole.is_empty() && fraction.is_empty() {
+            return None;
+        }
+        let digits = format!("{whole}{fraction}");
+        if !digits.chars().all(|c| c.is_ascii_digit()) {
+            return None;
+        }
+        let num: i128 = digits.trim_start_matches('0').parse().unwrap_or(0);
+        let scale = exponent.checked_sub(fraction.len() as i32)?;
+        let ten = Rational::integer(10);
+        let value = if scale >= 0 {
+            Rational::integer(num).mul(ten.pow(scale.unsigned_abs()))
+        } else {
+            Rational::new(num, 1).mul(ten.pow(scale.unsigned_abs()).recip()?)
+        };
+        (!value.is_overflow()).then_some(value)
+    }
+}
+
+impl fmt::Debug for Rational {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.is_overflow() {
+            write!(f, "overflow")
+        } else if self.den == 1 {
+            write!(f, "{}", self.num)
+        } else {
+            write!(f, "{}/{}", self.num, self.den)
+        }
+    }
+}
+
+/// Index of an atom in [`Atoms`]. Atoms are numbered in creation order, and an atom's
+/// definition only refers to smaller ids, so ascending id order is a valid evaluation order.
+pub type AtomId = u32;
+
+/// How a Rust input value is read inside the generated function.
+#[derive(Clone, PartialEq, Eq, Hash, Debug)]
+pub enum Access {
+    /// The parameter itself (a scalar).
+    Whole,
+    /// A struct field, `param.field`.
+    Field(&'static str),
+    /// An element of the dense multivector, `param.coefficients[i]`.
+    Index(u8),
+}
+
+/// A variable of the polynomials.
+#[derive(Clone, PartialEq, Eq, Hash, Debug)]
+pub enum Atom {
+    /// A scalar read from the `param`-th Rust input.
+    Input { param: usize, access: Access },
+    Sqrt(Polynomial),
+    Abs(Polynomial),
+    Signum(Polynomial),
+    Sin(Polynomial),
+    Cos(Polynomial),
+    /// A named temporary standing for a polynomial too large, or too often divided by, to
+    /// inline (the design's "cut the expression graph").
+    Cut(Polynomial),
+}
+
+/// A product of atom powers; exponents are non-zero and atoms sorted ascending.
+pub type Monomial = Vec<(AtomId, i32)>;
+
+/// A Laurent polynomial with exact rational coefficients; absent terms are zero.
+#[derive(Clone, PartialEq, Eq, Hash, Default, Debug)]
+pub struct Polynomial {
+    terms: BTreeMap<Monomial, Rational>,
+}
+
+impl Polynomial {
+    pub fn zero() -> Polynomial {
+        Polynomial::default()
+    }
+
+    pub fn constant(value: Rational) -> Polynomial {
+        Polynomial::term(Vec::new(), value)
+    }
+
+    pub fn atom(id: AtomId) -> Polynomial {
+        Polynomial::term(vec![(id, 1)], Rational::ONE)
+    }
+
+    pub fn term(monomial: Monomial, coefficient: Rational) -> Polynomial {
+        let mut terms = BTreeMap::new();
+        if !coefficient.is_zero() {
+            terms.insert(monomial, coefficient);
+        }
+        Polynomial { terms }
+    }
+
+    pub fn is_zero(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    pub fn len(&self) -> usize {
+        self.terms.len()
+    }
+
+    pub fn terms(&self) -> impl Iterator<Item = (&Monomial, Rational)> {
+        self.terms.iter().map(|(m, &c)| (m, c))
+    }
+
+    /// The value if the polynomial is a constant (zero included).
+    pub fn as_constant(&self) -> Option<Rational> {
+        match self.terms.len() {
+            0 => Some(Rational::ZERO),
+            1 => self.terms.get(&Vec::new()).copied(),
+            _ => None,
+        }
+    }
+
+    /// The only term, when there is exactly one.
+    pub fn as_single_term(&self) -> Option<(&Monomial, Rational)> {
+        if self.terms.len() == 1 {
+            self.terms().next()
+        } else {
+            None
+        }
+    }
+
+    pub fn has_overflow(&self) -> bool {
+        self.terms.values().any(|c| c.is_overflow())
+    }
+
+    fn add_term(&mut self, monomial: Monomial, coefficient: Rational) {
+        match self.terms.entry(monomial) {
+            Entry::Vacant(slot) => {
+                if !coefficient.is_zero() {
+                    slot.insert(coefficient);
+                }
+            }
+            Entry::Occupied(mut slot) => {
+                let sum = slot.get().add(coefficient);
+                if sum.is_zero() {
+                    slot.remove();
+                } else {
+                    *slot.get_mut() = sum;
+                }
+            }
+        }
+    }
+
+    pub fn add(&self, other: &Polynomial) -> Polynomial {
+        let mut sum = self.clone();
+        for (m, c) in other.terms() {
+            sum.add_term(m.clone(), c);
+        }
+        sum
+    }
+
+    pub fn neg(&self) -> Polynomial {
+        self.scale(Rational::ONE.neg())
+    }
+
+    pub fn sub(&self, other: &Polynomial) -> Polynomial {
+        self.add(&other.neg())
+    }
+
+    pub fn scale(&self, factor: Rational) -> Polynomial {
+        if factor.is_zero() {
+            return Polynomial::zero();
+        }
+        Polynomial {
+            terms: self.terms.iter().map(|(m, &c)| (m.clone(), c.mul(factor))).collect(),
+        }
+    }
+
+    /// The product, with every square an atom's facts know rewritten.
+    pub fn mul(&self, other: &Polynomial, atoms: &Atoms) -> Polynomial {
+        let mut product = Polynomial::zero();
+        for (a, ca) in self.terms() {
+            for (b, cb) in other.terms() {
+                let monomial = multiply_monomials(a, b);
+                for (m, c) in atoms.reduce(monomial, ca.mul(cb)).terms {
+                    product.add_term(m, c);
+                }
+            }
+        }
+        product
+    }
+
+    /// `1 / self` when that is again a polynomial (a single term); `None` otherwise.
+    pub fn single_term_recip(&self) -> Option<Polynomial> {
+        let (monomial, coefficient) = self.as_single_term()?;
+        let inverse: Monomial = monomial.iter().map(|&(a, e)| (a, -e)).collect();
+        Some(Polynomial::term(inverse, coefficient.recip()?))
+    }
+
+    /// Every atom this polynomial mentions.
+    pub fn atoms(&self) -> impl Iterator<Item = AtomId> + '_ {
+        self.terms.keys().flat_map(|m| m.iter().map(|&(a, _)| a))
+    }
+
+    /// True when the polynomial is `≥ 0` for every input: each term has a positive
+    /// coefficient and only even powers of atoms that are not known to be non-negative.
+    pub fn is_nonnegative(&self, atoms: &Atoms) -> bool {
+        self.terms().all(|(m, c)| {
+            !c.is_negative() && m.iter().all(|&(a, e)| e % 2 == 0 || atoms.is_nonnegative(a))
+        })
+    }
+}
+
+fn multiply_monomials(a: &Monomial, b: &Monomial) -> Monomial {
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() || j < b.len() {
+        if j == b.len() || (i < a.len() && a[i].0 < b[j].0) {
+            out.push(a[i]);
+            i += 1;
+        } else if i == a.len() || b[j].0 < a[i].0 {
+            out.push(b[j]);
+            j += 1;
+        } else {
+            let e = a[i].1 + b[j].1;
+            if e != 0 {
+                out.push((a[i].0, e));
+            }
+            i += 1;
+            j += 1;
+        }
+    }
+    out
+}
+
+/// The atom table: interned definitions and the square facts of each atom.
+#[derive(Default)]
+pub struct Atoms {
+    definitions: Vec<Atom>,
+    index: HashMap<Atom, AtomId>,
+    /// `atom² = square[atom]`, where known.
+    square: Vec<Option<Polynomial>>,
+}
+
+impl Atoms {
+    pub fn definition(&self, id: AtomId) -> &Atom {
+        &self.definitions[id as usize]
+    }
+
+    pub fn len(&self) -> usize {
+        self.definitions.len()
+    }
+
+    /// The id of `atom`, creating it (and its facts) on first use.
+    pub fn intern(&mut self, atom: Atom) -> AtomId {
+        if let Some(&id) = self.index.get(&atom) {
+            return id;
+        }
+        let square = match &atom {
+            Atom::Sqrt(p) => Some(p.clone()),
+            Atom::Abs(p) => Some(p.mul(p, self)),
+            Atom::Signum(_) => Some(Polynomial::constant(Rational::ONE)),
+            Atom::Sin(p) => {
+                let cos = Polynomial::atom(self.intern(Atom::Cos(p.clone())));
+                Some(Polynomial::constant(Rational::ONE).sub(&cos.mul(&cos, self)))
+            }
+            Atom::Input { .. } | Atom::Cos(_) | Atom::Cut(_) => None,
+        };
+        let id = self.definitions.len() as AtomId;
+        self.definitions.push(atom.clone());
+        self.index.insert(atom, id);
+        self.square.push(square);
+        id
+    }
+
+    fn is_nonnegative(&self, id: AtomId) -> bool {
+        matches!(self.definition(id), Atom::Sqrt(_) | Atom::Abs(_))
+    }
+
+    /// Rewrites `coefficient · monomial` with the atoms' square facts until none applies.
+    /// Positive squares always reduce; a negative square `a⁻²` reduces when `a²` is a single
+    /// term (so its inverse is again a monomial). Facts only mention earlier atoms, so this ends.
+    fn reduce(&self, monomial: Monomial, coefficient: Rational) -> Polynomial {
+        for (position, &(atom, exponent)) in monomial.iter().enumerate() {
+            // Atoms of another table (constants-only tables in basis changes) have no facts.
+            let Some(Some(square)) = self.square.get(atom as usize) else {
+                continue;
+            };
+            let (factor, step) = if exponent >= 2 {
+                (square.clone(), 2)
+            } else if exponent <= -2 {
+                match square.single_term_recip() {
+                    Some(inverse) => (inverse, -2),
+                    None => continue,
+                }
+            } else {
+                continue;
+            };
+            let mut rest = monomial.clone();
+            rest[position].1 -= step;
+            if rest[position].1 == 0 {
+                rest.remove(position);
+            }
+            let rest = self.reduce(rest, coefficient);
+            return rest.mul(&factor, self);
+        }
+        Polynomial::term(monomial, coefficient)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimal_literals_parse_exactly() {
+        assert_eq!(Rational::parse_decimal("0.5"), Some(Rational::new(1, 2)));
+        assert_eq!(Rational::parse_decimal("1.4"), Some(Rational::new(7, 5)));
+        assert_eq!(Rational::parse_decimal("1e-3"), Some(Rational::new(1, 1000)));
+        assert_eq!(Rational::parse_decimal("2.5E2"), Some(Rational::integer(250)));
+        assert_eq!(Rational::parse_decimal("1_000"), Some(Rational::integer(1000)));
+        assert_eq!(Rational::parse_decimal("0"), Some(Rational::ZERO));
+        assert_eq!(Rational::parse_decimal("."), None);
+    }
+
+    #[test]
+    fn rational_overflow_is_sticky_not_a_panic() {
+        let big = Rational::integer(i128::MAX / 2);
+        let product = big.mul(big);
+        assert!(product.is_overflow());
+        assert!(product.add(Rational::ONE).is_overflow());
+        assert!(!product.is_zero());
+    }
+
+    #[test]
+    fn square_facts_cancel_across_products() {
+        let mut atoms = Atoms::default();
+        let x = atoms.intern(Atom::Input { param: 0, access: Access::Whole });
+        let x = Polynomial::atom(x);
+        let root = Polynomial::atom(atoms.intern(Atom::Sqrt(x.clone())));
+        assert_eq!(root.mul(&root, &atoms), x);
+        let sin = Polynomial::atom(atoms.intern(Atom::Sin(x.clone())));
+        let cos = Polynomial::atom(atoms.intern(Atom::Cos(x.clone())));
+        let one = sin.mul(&sin, &atoms).add(&cos.mul(&cos, &atoms));
+        assert_eq!(one, Polynomial::constant(Rational::ONE));
+        let inverse_root = root.single_term_recip().unwrap();
+        let inverse_square = inverse_root.mul(&inverse_root, &atoms);
+        assert_eq!(inverse_square, x.single_term_recip().unwrap());
+    }
+}

@@ -1,0 +1,1 @@
+//! Shared helpers of the workspace tests (the tests themselves live in `tests/`).
