@@ -253,6 +253,13 @@ impl<T: Scalar> Shl for Multivector<T> {
     }
 }
 
+impl<T: Scalar> From<T> for Multivector<T> {
+    /// A scalar as a multivector.
+    fn from(value: T) -> Self {
+        Self::scalar(value)
+    }
+}
+
 impl<T: Scalar> Default for Multivector<T> {
     fn default() -> Self {
         Self::zero()

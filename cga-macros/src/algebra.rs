@@ -94,10 +94,6 @@ impl Multivector {
         self.terms.get(&mask).cloned().unwrap_or_default()
     }
 
-    pub fn is_zero(&self) -> bool {
-        self.terms.is_empty()
-    }
-
     /// The scalar coefficient, if no other blade is present.
     pub fn as_scalar(&self) -> Option<Polynomial> {
         self.terms.keys().all(|&m| m == 0).then(|| self.coefficient(0))
@@ -205,7 +201,7 @@ mod tests {
         let e21 = e2.product(&e1, Product::Geometric, &atoms);
         assert_eq!(e12, e21.neg());
         assert_eq!(e1.product(&e2, Product::Outer, &atoms), e12);
-        assert!(e1.product(&e2, Product::LeftContraction, &atoms).is_zero());
+        assert_eq!(e1.product(&e2, Product::LeftContraction, &atoms), Multivector::zero());
         assert_eq!(e1.product(&e12, Product::LeftContraction, &atoms), e2);
     }
 

@@ -106,3 +106,4 @@ pub fn __layouts(_input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     });
     quote!(&[#(#entries),*] as &[(&str, &[&str])]).into()
 }
+

@@ -100,10 +100,6 @@ impl Rational {
         }
     }
 
-    pub fn sub(self, other: Rational) -> Rational {
-        self.add(other.neg())
-    }
-
     pub fn mul(self, other: Rational) -> Rational {
         self.combine(other, |a, b, c, d| {
             let (g1, g2) = (gcd(a, d).max(1), gcd(c, b).max(1));
@@ -349,11 +345,6 @@ impl Polynomial {
         Some(Polynomial::term(inverse, coefficient.recip()?))
     }
 
-    /// Every atom this polynomial mentions.
-    pub fn atoms(&self) -> impl Iterator<Item = AtomId> + '_ {
-        self.terms.keys().flat_map(|m| m.iter().map(|&(a, _)| a))
-    }
-
     /// True when the polynomial is `≥ 0` for every input: each term has a positive
     /// coefficient and only even powers of atoms that are not known to be non-negative.
     pub fn is_nonnegative(&self, atoms: &Atoms) -> bool {
@@ -397,10 +388,6 @@ pub struct Atoms {
 impl Atoms {
     pub fn definition(&self, id: AtomId) -> &Atom {
         &self.definitions[id as usize]
-    }
-
-    pub fn len(&self) -> usize {
-        self.definitions.len()
     }
 
     /// The id of `atom`, creating it (and its facts) on first use.

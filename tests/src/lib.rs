@@ -1,1 +1,67 @@
-//! Shared helpers of the workspace tests (the tests themselves live in `tests/`).
+//! Helpers shared by the workspace's integration tests (the tests live in `tests/tests/`).
+//!
+//! [`Sample`] builds any named type from a slice of coefficients, so one proptest strategy
+//! drives every type; [`assert_close`] compares two dense multivectors coefficient-wise.
+#![forbid(unsafe_code)]
+
+use cga_core::{Circle, Line, Multivector, OriginSphere, Plane, Point, PointPair, Rotor, Sphere, Vector};
+
+/// A named type built from the first coefficients of a slice (in field order).
+pub trait Sample: Copy + Into<Multivector<f64>> {
+    /// How many coefficients the type stores.
+    const WIDTH: usize;
+    /// The value whose fields are `values[..WIDTH]`.
+    fn sample(values: &[f64]) -> Self;
+}
+
+macro_rules! sample {
+    ($($ty:ident { $($field:ident),* })*) => {$(
+        impl Sample for $ty<f64> {
+            const WIDTH: usize = [$(stringify!($field)),*].len();
+            fn sample(values: &[f64]) -> Self {
+                let mut values = values.iter().copied();
+                $ty { $($field: values.next().expect("enough sample values")),* }
+            }
+        }
+    )*};
+}
+
+sample! {
+    Vector { e1, e2, e3 }
+    Point { x, y, z }
+    Sphere { e1, e2, e3, einf }
+    OriginSphere { e0, einf }
+    Plane { e1, e2, e3, einf }
+    Line { e23, e31, e12, e1inf, e2inf, e3inf }
+    Circle { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
+    PointPair { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
+    Rotor { scalar, e23, e31, e12 }
+}
+
+impl Sample for Multivector<f64> {
+    const WIDTH: usize = 32;
+    fn sample(values: &[f64]) -> Self {
+        let mut m = Multivector::zero();
+        m.coefficients.copy_from_slice(&values[..32]);
+        m
+    }
+}
+
+/// A scalar as a sample (the `Scalar` type of the language).
+impl Sample for f64 {
+    const WIDTH: usize = 1;
+    fn sample(values: &[f64]) -> Self {
+        values[0]
+    }
+}
+
+/// Panics unless every coefficient agrees to `tolerance · (1 + |expected|)`.
+pub fn assert_close(actual: &Multivector<f64>, expected: &Multivector<f64>, tolerance: f64) {
+    for (mask, (a, e)) in actual.coefficients.iter().zip(&expected.coefficients).enumerate() {
+        assert!(
+            (a - e).abs() <= tolerance * (1.0 + e.abs()),
+            "coefficient of orthonormal blade {mask:05b}: cga! gives {a}, the reference {e}\n\
+             cga!:      {actual:?}\nreference: {expected:?}"
+        );
+    }
+}

@@ -1,0 +1,120 @@
+//! Algebraic identities of the conformal model, through `cga!` and the reference.
+
+use approx::assert_relative_eq;
+use cga_core::{cga, Circle, Multivector, Point, Rotor, Sphere, Vector};
+use glam::{DQuat, DVec3, Quat, Vec3};
+use proptest::prelude::*;
+
+#[test]
+fn origin_and_infinity_are_null_and_dual() {
+    let (o_o, i_i, o_i): (f64, f64, f64) = cga! { (e0 << e0, einf << einf, e0 << einf) };
+    assert_eq!((o_o, i_i, o_i), (0.0, 0.0, -1.0));
+    let full: f64 = cga! { scalar(e0 * einf) };
+    assert_eq!(full, -1.0);
+    let squares: (f64, f64) = cga! { (e4 * e4, e5 * e5) };
+    assert_eq!(squares, (1.0, -1.0));
+}
+
+proptest! {
+    #[test]
+    fn inner_product_of_points_is_half_squared_distance(
+        a in prop::array::uniform3(-10.0..10.0f64),
+        b in prop::array::uniform3(-10.0..10.0f64),
+    ) {
+        let [ax, ay, az] = a;
+        let [bx, by, bz] = b;
+        let inner: f64 = cga! { up(ax, ay, az) << up(bx, by, bz) };
+        let distance = DVec3::from(a).distance_squared(DVec3::from(b));
+        prop_assert!((inner + 0.5 * distance).abs() <= 1e-12 * (1.0 + distance));
+    }
+
+    #[test]
+    fn circle_of_two_spheres_contains_their_intersection(
+        centre in prop::array::uniform3(-2.0..2.0f64),
+        r1 in 0.5..2.0f64,
+        t in 0.05..0.95f64,
+        angle in -3.2..3.2f64,
+    ) {
+        // Two spheres about the origin and `c` whose radii make them intersect.
+        let c = DVec3::from(centre);
+        let d = c.length();
+        prop_assume!(d > 0.1);
+        let r2 = (r1 - d).abs() + t * (r1 + d - (r1 - d).abs());
+        let (cx, cy, cz) = (c.x, c.y, c.z);
+        let circle: Circle<f64> = cga! {
+            let s1 = e0 - 0.5 * r1 * r1 * einf;
+            let s2 = up(cx, cy, cz) - 0.5 * r2 * r2 * einf;
+            let c_e: Circle = s1 ^ s2;
+            c_e
+        };
+        // A point on both spheres: along the centre line at the radical distance, then out
+        // by the circle's radius in a direction perpendicular to it.
+        let along = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d);
+        let radius = (r1 * r1 - along * along).max(0.0).sqrt();
+        let axis = c / d;
+        let (u, v) = axis.any_orthonormal_pair();
+        let p = axis * along + (u * angle.cos() + v * angle.sin()) * radius;
+        let (px, py, pz) = (p.x, p.y, p.z);
+        let meet: Multivector<f64> = cga! { let c: Circle = circle; let m: Multivector = up(px, py, pz) << c; m };
+        for coefficient in meet.coefficients {
+            prop_assert!(coefficient.abs() < 1e-9, "{meet:?}");
+        }
+        // The reference agrees, and a point off the circle does not lie on it.
+        let reference = Multivector::up(px, py, pz) << Multivector::from(circle);
+        prop_assert!(reference.coefficients.iter().all(|c| c.abs() < 1e-9));
+        let (qx, qy, qz) = (px + 0.1, py, pz);
+        let off: Multivector<f64> = cga! { let c: Circle = circle; let m: Multivector = up(qx, qy, qz) << c; m };
+        prop_assert!(off.coefficients.iter().any(|c| c.abs() > 1e-6));
+    }
+
+    #[test]
+    fn dual_of_dual_is_minus_identity_and_reverse_is_an_involution(values in prop::collection::vec(-2.0..2.0f64, 32)) {
+        let mut m = Multivector::zero();
+        m.coefficients.copy_from_slice(&values);
+        let (twice_dual, twice_reversed): (Multivector<f64>, Multivector<f64>) = cga! {
+            let m: Multivector = m;
+            let d: Multivector = dual(dual(m));
+            let r: Multivector = reverse(reverse(m));
+            (d, r)
+        };
+        // I² = −1 in the 4,1 metric and I is central in odd dimension, so dual∘dual = −1.
+        prop_assert_eq!(twice_dual, -m);
+        prop_assert_eq!(twice_reversed, m);
+    }
+
+    #[test]
+    fn rotor_and_quaternion_rotate_alike(axis in prop::array::uniform3(-1.0..1.0f64), angle in -6.3..6.3f64, v in prop::array::uniform3(-3.0..3.0f64)) {
+        let axis = DVec3::from(axis);
+        prop_assume!(axis.length() > 1e-3);
+        let q = DQuat::from_axis_angle(axis.normalize(), angle);
+        let r = Rotor::from(q);
+        prop_assert_eq!(DQuat::from(r), q);
+        let v: Vector<f64> = DVec3::from(v).into();
+        let rotated: Vector<f64> = cga! { let r: Rotor = r; let v: Vector = v; let w: Vector = r * v * reverse(r); w };
+        let expected = q * DVec3::from(v);
+        prop_assert!(DVec3::from(rotated).abs_diff_eq(expected, 1e-12), "{rotated:?} vs {expected:?}");
+        // The same in f32 through Quat.
+        let q32 = q.as_quat();
+        prop_assert_eq!(Quat::from(Rotor::from(q32)), q32);
+    }
+}
+
+#[test]
+fn quaternion_units_are_the_papers_bivectors() {
+    // i = e3∧e2, j = e1∧e3, k = e2∧e1 and i j = k, as for quaternions.
+    let (i, j, k): (Rotor<f64>, Rotor<f64>, Rotor<f64>) = cga! { (e32 + 0.0, e13 + 0.0, e21 + 0.0) };
+    assert_eq!(DQuat::from(i), DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0));
+    assert_eq!(DQuat::from(j), DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0));
+    assert_eq!(DQuat::from(k), DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0));
+    let ij: Rotor<f64> = cga! { e32 * e13 };
+    assert_eq!(DQuat::from(ij), DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0));
+}
+
+#[test]
+fn points_convert_from_glam_and_embed_as_null_vectors() {
+    let p: Point<f32> = Vec3::new(1.0, -2.0, 0.5).into();
+    let (inner, sphere): (f32, Sphere<f32>) = cga! { let p: Point = p; let s: Sphere = p; (p << p, s) };
+    assert_eq!(inner, 0.0);
+    assert_eq!(Vec3::new(sphere.e1, sphere.e2, sphere.e3), Vec3::from(p));
+    assert_relative_eq!(sphere.einf, 0.5 * Vec3::from(p).length_squared());
+}

@@ -1,0 +1,238 @@
+//! Every operator and function of `cga!`, on every pair of named types, against the dense
+//! reference `Multivector` (run-time bitmask products written independently of the macro):
+//! the same numbers to 1e-12 in f64.
+
+use cga_core::{cga, Circle, Line, Multivector, OriginSphere, Plane, Point, PointPair, Rotor, Sphere, Vector};
+use cga_tests::{assert_close, Sample};
+use proptest::collection::vec;
+use proptest::test_runner::{Config, TestRunner};
+
+const TOLERANCE: f64 = 1e-12;
+
+fn runner() -> TestRunner {
+    TestRunner::new(Config { cases: 48, failure_persistence: None, ..Config::default() })
+}
+
+/// Runs one property: `case` turns 64 random coefficients into (`cga!` result, reference).
+/// Not generic, so the 700 tests below share one compiled test runner.
+fn check(case: &dyn Fn(&[f64]) -> (Multivector<f64>, Multivector<f64>)) {
+    runner()
+        .run(&vec(-2.0..2.0f64, 64), |values| {
+            let (actual, expected) = case(&values);
+            assert_close(&actual, &expected, TOLERANCE);
+            Ok(())
+        })
+        .unwrap();
+}
+
+fn check_binary<A: Sample, B: Sample>(
+    through_cga: impl Fn(A, B) -> Multivector<f64>,
+    reference: impl Fn(Multivector<f64>, Multivector<f64>) -> Multivector<f64>,
+) {
+    check(&|values| {
+        let (a, b) = (A::sample(&values[..32]), B::sample(&values[32..]));
+        (through_cga(a, b), reference(a.into(), b.into()))
+    });
+}
+
+fn check_unary<A: Sample>(through_cga: impl Fn(A) -> Multivector<f64>, reference: impl Fn(Multivector<f64>) -> Multivector<f64>) {
+    check(&|values| {
+        let a = A::sample(values);
+        (through_cga(a), reference(a.into()))
+    });
+}
+
+/// One test module per operator, one per left type, one test per right type.
+macro_rules! binary_operator {
+    ($module:ident $op:tt $types:tt) => {
+        mod $module {
+            use super::*;
+            binary_operator!(@rows $op $types $types);
+        }
+    };
+    (@rows $op:tt [$($a:ident: $ta:ty = $ca:ident),*] $types:tt) => {
+        $(
+            mod $a {
+                use super::*;
+                binary_operator!(@row $op $ta = $ca; $types);
+            }
+        )*
+    };
+    (@row $op:tt $ta:ty = $ca:ident; [$($b:ident: $tb:ty = $cb:ident),*]) => {
+        $(
+            #[test]
+            fn $b() {
+                check_binary::<$ta, $tb>(
+                    |a, b| cga! { let a: $ca = a; let b: $cb = b; let r: Multivector = a $op b; r },
+                    |a, b| a $op b,
+                );
+            }
+        )*
+    };
+}
+
+macro_rules! all_types {
+    ($callback:ident $($args:tt)*) => {
+        $callback!($($args)* [
+            scalar: f64 = Scalar,
+            vector: Vector<f64> = Vector,
+            point: Point<f64> = Point,
+            sphere: Sphere<f64> = Sphere,
+            origin_sphere: OriginSphere<f64> = OriginSphere,
+            plane: Plane<f64> = Plane,
+            line: Line<f64> = Line,
+            circle: Circle<f64> = Circle,
+            point_pair: PointPair<f64> = PointPair,
+            rotor: Rotor<f64> = Rotor,
+            multivector: Multivector<f64> = Multivector
+        ]);
+    };
+}
+
+all_types!(binary_operator add +);
+all_types!(binary_operator subtract -);
+all_types!(binary_operator geometric *);
+all_types!(binary_operator outer ^);
+all_types!(binary_operator left_contraction <<);
+
+/// The functions that take any type, per type.
+macro_rules! unary_functions {
+    ([$($a:ident: $ta:ty = $ca:ident),*]) => {
+        $(
+            mod $a {
+                use super::*;
+
+                #[test]
+                fn dual() {
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = dual(a); r }, |a| a.dual());
+                }
+
+                #[test]
+                fn reverse() {
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = reverse(a); r }, |a| a.reverse());
+                }
+
+                #[test]
+                fn negate() {
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = -a; r }, |a| -a);
+                }
+
+                #[test]
+                fn grade() {
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 0); r }, |a| a.grade(0));
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 1); r }, |a| a.grade(1));
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 2); r }, |a| a.grade(2));
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 3); r }, |a| a.grade(3));
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 4); r }, |a| a.grade(4));
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 5); r }, |a| a.grade(5));
+                }
+
+                #[test]
+                fn scalar() {
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = scalar(a); r }, |a| a.grade(0));
+                }
+
+                #[test]
+                fn norm() {
+                    // Squared, because the reference's roundoff in a null `a ~a` (1e-16) becomes
+                    // 1e-8 under the square root, where `cga!` knows the exact 0.
+                    check_unary::<$ta>(
+                        |a| {
+                            let n: f64 = cga! { let a: $ca = a; norm(a) };
+                            assert!(n >= 0.0);
+                            Multivector::scalar(n * n)
+                        },
+                        |a| Multivector::scalar(a.geometric(&a.reverse()).scalar_part().abs()),
+                    );
+                }
+
+                #[test]
+                fn divide_by_scalar() {
+                    check_unary::<$ta>(
+                        |a| {
+                            let s = 0.75;
+                            cga! { let a: $ca = a; let r: Multivector = a / (s * s + 1.0); r }
+                        },
+                        |a| a.scale(1.0 / (0.75 * 0.75 + 1.0)),
+                    );
+                }
+            }
+        )*
+    };
+}
+
+mod unary {
+    use super::*;
+    all_types!(unary_functions);
+}
+
+/// `inverse` for the types whose values are all blades or versors.
+macro_rules! inverse {
+    ($($a:ident: $ta:ty = $ca:ident),*) => {
+        mod inverse {
+            use super::*;
+            $(
+                #[test]
+                fn $a() {
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = inverse(a); r }, |a| a.inverse());
+                    // And it is an inverse: a * inverse(a) = 1.
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = a * inverse(a); r }, |_| Multivector::scalar(1.0));
+                }
+            )*
+        }
+    };
+}
+
+inverse!(
+    scalar: f64 = Scalar,
+    vector: Vector<f64> = Vector,
+    sphere: Sphere<f64> = Sphere,
+    origin_sphere: OriginSphere<f64> = OriginSphere,
+    plane: Plane<f64> = Plane,
+    rotor: Rotor<f64> = Rotor
+);
+
+mod scalar_functions {
+    use super::*;
+
+    fn check(through_cga: impl Fn(f64) -> f64, reference: impl Fn(f64) -> f64) {
+        check_unary::<f64>(|s| Multivector::scalar(through_cga(s)), |s| Multivector::scalar(reference(s.scalar_part())));
+    }
+
+    #[test]
+    fn sqrt_of_abs() {
+        check(|s| cga! { sqrt(abs(s)) }, |s| s.abs().sqrt());
+    }
+
+    #[test]
+    fn abs() {
+        check(|s| cga! { abs(s) }, f64::abs);
+    }
+
+    #[test]
+    fn signum() {
+        check(|s| cga! { signum(s) }, f64::signum);
+    }
+
+    #[test]
+    fn sin_and_cos() {
+        check(|s| cga! { sin(s) }, f64::sin);
+        check(|s| cga! { cos(s) }, f64::cos);
+        check(|s| cga! { sin(s) * sin(s) + cos(s) * cos(s) }, |_| 1.0);
+    }
+
+    #[test]
+    fn up_of_coordinates_and_of_a_vector() {
+        check_unary::<Vector<f64>>(
+            |v| {
+                let (x, y, z) = (v.e1, v.e2, v.e3);
+                cga! { let p: Multivector = up(x, y, z); p }
+            },
+            |v| Multivector::up(v.coefficients[1], v.coefficients[2], v.coefficients[4]),
+        );
+        check_unary::<Vector<f64>>(
+            |v| cga! { let v: Vector = v; let p: Multivector = up(v); p },
+            |v| Multivector::up(v.coefficients[1], v.coefficients[2], v.coefficients[4]),
+        );
+    }
+}
