@@ -398,12 +398,15 @@ impl Expander {
 
     fn grade(&mut self, value: &Expr, k: &Expr) -> Option<Multivector> {
         let x = self.evaluate(value);
-        let grade = match &k.kind {
-            ExprKind::Number(n) => (0..=5).find(|&g| *n == Rational::integer(g as i128)),
-            _ => None,
-        };
-        let Some(grade) = grade else {
+        let ExprKind::Number(n) = &k.kind else {
             self.errors.spanned(&k.tokens, "the grade in `grade(x, k)` must be an integer literal from 0 to 5");
+            return None;
+        };
+        let Some(grade) = (0..=5).find(|&g| *n == Rational::integer(g as i128)) else {
+            self.errors.spanned(
+                &k.tokens,
+                format!("there is no grade {n:?} in 5D conformal geometric algebra: `grade(x, k)` takes k from 0 to 5"),
+            );
             return None;
         };
         Some(x?.grade_part(grade))

@@ -9,7 +9,14 @@ use crate::types::{field_blade, NamedType, Storage, NAMED_TYPES};
 
 /// The blades a value can have, by canonical name (`scalar`, `e1`, `e0inf`, …).
 pub fn blade_names(value: &Multivector) -> Vec<String> {
-    blade::to_null_basis(value).keys().map(|b| b.name()).collect()
+    let mut blades: Vec<NullBlade> = blade::to_null_basis(value).into_keys().collect();
+    blades.sort_by_key(|&b| display_order(b));
+    blades.into_iter().map(NullBlade::name).collect()
+}
+
+/// Grade by grade; within a grade `e0…` first, then Euclidean, then `…inf`.
+fn display_order(b: NullBlade) -> (u32, bool, bool, u8) {
+    (b.grade(), b.infinity, !b.origin, b.euclidean)
 }
 
 fn list(blades: &[String]) -> String {
@@ -22,15 +29,15 @@ fn list(blades: &[String]) -> String {
 
 /// `Circle (e23 e31 …)`: a type and the blades it holds.
 pub fn describe(ty: &NamedType) -> String {
-    let blades: Vec<String> = ty.blades().iter().map(|b| b.name()).collect();
     match ty.storage {
+        Storage::Scalar => "Scalar".to_string(),
         Storage::Dense => "Multivector (all 32 blades)".to_string(),
         Storage::Point => "Point (e0 = 1, e1 e2 e3, einf = ½|x|²)".to_string(),
-        Storage::Blades { fixed, .. } if !fixed.is_empty() => {
+        Storage::Blades { fields, fixed } if !fixed.is_empty() => {
             let fixed: Vec<String> = fixed.iter().map(|(b, v)| format!("{b} = {v}")).collect();
-            format!("{} ({}; {})", ty.name, fixed.join(", "), blades[fixed.len()..].join(" "))
+            format!("{} ({}; {})", ty.name, fixed.join(", "), fields.join(" "))
         }
-        _ => format!("{} ({})", ty.name, blades.join(" ")),
+        Storage::Blades { fields, .. } => format!("{} ({})", ty.name, fields.join(" ")),
     }
 }
 
@@ -39,10 +46,20 @@ pub fn describe(ty: &NamedType) -> String {
 pub fn check_fits(ty: &NamedType, value: &Multivector, atoms: &Atoms) -> Result<(), String> {
     let null = blade::to_null_basis(value);
     let allowed = ty.blades();
-    let extra: Vec<String> = null.keys().filter(|b| !allowed.contains(b)).map(|b| b.name()).collect();
+    let mut extra: Vec<NullBlade> = null.keys().filter(|b| !allowed.contains(b)).copied().collect();
+    extra.sort_by_key(|&b| display_order(b));
+    let extra: Vec<String> = extra.into_iter().map(NullBlade::name).collect();
+    if !extra.is_empty() && extra.len() == null.len() {
+        return Err(format!(
+            "expected {}, found a value with the blades {}, none of which is part of {}",
+            describe(ty),
+            extra.join(" "),
+            ty.name,
+        ));
+    }
     if !extra.is_empty() {
         return Err(format!(
-            "this value does not fit {}: it can have the blades {}, and {} {} not part of {}",
+            "expected {}, found a value with the blades {}; {} {} not part of {}",
             describe(ty),
             list(&blade_names(value)),
             extra.join(" "),
@@ -70,8 +87,8 @@ pub fn check_fits(ty: &NamedType, value: &Multivector, atoms: &Atoms) -> Result<
                 None => format!("an {} coefficient that is not a constant", blade.name()),
             };
             return Err(format!(
-                "this value does not fit {}: the type fixes {} = {:?}, and this value has {found}; \
-                 normalise it first (divide by its {} coefficient) or use a type without a fixed coefficient",
+                "expected {}, found a value with {found}: the type fixes {} = {:?}; normalise the value \
+                 (divide by its {} coefficient) or use a type without a fixed coefficient",
                 describe(ty),
                 blade.name(),
                 expected,
@@ -84,7 +101,7 @@ pub fn check_fits(ty: &NamedType, value: &Multivector, atoms: &Atoms) -> Result<
         let square = [1, 2, 4].iter().fold(Polynomial::zero(), |acc, &e| acc.add(&x(e).mul(&x(e), atoms)));
         if coefficient(NullBlade::INFINITY) != square.scale(Rational::new(1, 2)) {
             return Err(format!(
-                "this value does not fit {}: its einf coefficient is not ½|x|², so it is not a null point \
+                "expected {}, found a value whose einf coefficient is not ½|x|²: it is not a null point \
                  (a sphere of non-zero radius is a Sphere)",
                 describe(ty)
             ));
@@ -93,9 +110,10 @@ pub fn check_fits(ty: &NamedType, value: &Multivector, atoms: &Atoms) -> Result<
     Ok(())
 }
 
-/// The narrowest named type that holds `value`.
+/// The narrowest named type that holds `value`. `Multivector` is never chosen implicitly:
+/// a value that needs all 32 blades is named so with a typed let.
 pub fn narrowest(value: &Multivector, atoms: &Atoms) -> Option<&'static NamedType> {
-    let mut candidates: Vec<&NamedType> = NAMED_TYPES.iter().collect();
+    let mut candidates: Vec<&NamedType> = NAMED_TYPES.iter().filter(|t| !matches!(t.storage, Storage::Dense)).collect();
     candidates.sort_by_key(|t| t.width());
     candidates.into_iter().find(|t| check_fits(t, value, atoms).is_ok())
 }

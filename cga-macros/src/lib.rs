@@ -42,10 +42,17 @@ fn guarded(input: TokenStream) -> Result<emit::Emitted, syn::Error> {
     })
 }
 
+/// The errors as `compile_error!`s in a block of type `!`, so several errors can stand in
+/// expression position and no type error follows them.
+fn compile_errors(error: &syn::Error) -> TokenStream {
+    let errors = error.to_compile_error();
+    quote!({ #errors ::core::unreachable!() })
+}
+
 fn expand_cga(input: TokenStream) -> TokenStream {
     match guarded(input) {
         Ok(emitted) => emitted.tokens,
-        Err(error) => error.to_compile_error(),
+        Err(error) => compile_errors(&error),
     }
 }
 
@@ -76,7 +83,7 @@ fn expand_cga_expansion(input: TokenStream) -> TokenStream {
                 }
             }
         }
-        Err(error) => error.to_compile_error(),
+        Err(error) => compile_errors(&error),
     }
 }
 

@@ -1,0 +1,6 @@
+use cga_core::cga;
+
+fn main() {
+    let x = 1.0f64;
+    let _: f64 = cga! { grade(x * e12, 6) };
+}
