@@ -31,7 +31,7 @@ pub struct OperationCount {
 ///     p << p
 /// };
 /// // A conformal point is null: the whole block folds to the constant 0.
-/// assert_eq!(expansion.source, "T :: from_f64(0.0)");
+/// assert_eq!(expansion.source, "T::from_f64(0.0)");
 /// assert_eq!(expansion.operations.multiplications, 0);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

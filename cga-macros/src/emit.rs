@@ -351,6 +351,8 @@ pub fn emit(expansion: &Expansion) -> Emitted {
 
     let params: Vec<&Input> = expansion.inputs.iter().collect();
     let mut names: HashMap<NodeId, TokenStream> = HashMap::new();
+    // Inlined nodes without their parentheses, for output fields.
+    let mut bare: HashMap<NodeId, TokenStream> = HashMap::new();
     let mut statements = Vec::new();
     for &id in &reachable {
         let expression = match &graph.nodes[id] {
@@ -412,7 +414,8 @@ pub fn emit(expansion: &Expansion) -> Emitted {
         let simple = matches!(graph.nodes[id], Node::Constant(_) | Node::Input(..));
         if simple || (uses[id] <= 1 && !matches!(graph.nodes[id], Node::Call(..) | Node::Div(..))) {
             // Single-use nodes are inlined, parenthesised so precedence is explicit.
-            names.insert(id, if simple { expression } else { quote!((#expression)) });
+            names.insert(id, if simple { expression.clone() } else { quote!((#expression)) });
+            bare.insert(id, expression);
         } else {
             let name = format_ident!("t{}", statements.len());
             statements.push(quote!(let #name = #expression;));
@@ -425,7 +428,7 @@ pub fn emit(expansion: &Expansion) -> Emitted {
         .iter()
         .zip(&outputs)
         .map(|(output, nodes)| {
-            let fields: Vec<TokenStream> = nodes.iter().map(|id| names[id].clone()).collect();
+            let fields: Vec<TokenStream> = nodes.iter().map(|id| bare.get(id).unwrap_or(&names[id]).clone()).collect();
             let ty = format_ident!("{}", output.ty.name);
             match output.ty.storage {
                 Storage::Scalar => quote!(#(#fields)*),
@@ -449,8 +452,8 @@ pub fn emit(expansion: &Expansion) -> Emitted {
     });
     let arguments = params.iter().map(|input| &input.argument);
 
-    let mut source: Vec<String> = statements.iter().map(|s| s.to_string()).collect();
-    source.push(value.to_string());
+    let mut source: Vec<String> = statements.iter().map(|s| pretty(s.clone())).collect();
+    source.push(pretty(value.clone()));
     let tokens = quote! {{
         #[inline(always)]
         #[allow(unused_parens, unused_variables, non_snake_case, clippy::all, clippy::pedantic)]
@@ -461,4 +464,50 @@ pub fn emit(expansion: &Expansion) -> Emitted {
         cga_block(#(#arguments),*)
     }};
     Emitted { tokens, source: source.join("\n"), operations }
+}
+
+/// Renders generated tokens the way rustfmt would write a simple expression: `T::sqrt(t0)`,
+/// `a * -b`, `Circle { e23: t1, … }` (proc-macro2's `to_string` spaces every token).
+fn pretty(tokens: TokenStream) -> String {
+    use proc_macro2::{Delimiter, Spacing, TokenTree};
+    #[derive(PartialEq)]
+    enum Previous {
+        Start,
+        Operand,
+        /// `::`, `.`, a unary `-` or the first `:` of `::`: the next token attaches.
+        Attaching,
+        Other,
+    }
+    let mut out = String::new();
+    let mut previous = Previous::Start;
+    for token in tokens {
+        let (text, attaches_left, next) = match &token {
+            TokenTree::Group(group) => {
+                let inner = pretty(group.stream());
+                let (text, call) = match group.delimiter() {
+                    Delimiter::Parenthesis => (format!("({inner})"), previous == Previous::Operand),
+                    Delimiter::Bracket => (format!("[{inner}]"), previous == Previous::Operand),
+                    Delimiter::Brace => (format!("{{ {inner} }}"), false),
+                    Delimiter::None => (inner, false),
+                };
+                (text, call, Previous::Operand)
+            }
+            TokenTree::Ident(ident) => (ident.to_string(), false, Previous::Operand),
+            TokenTree::Literal(literal) => (literal.to_string(), false, Previous::Operand),
+            TokenTree::Punct(punct) => match punct.as_char() {
+                ':' if punct.spacing() == Spacing::Joint => (":".into(), true, Previous::Attaching),
+                ':' => (":".into(), true, if out.ends_with(':') { Previous::Attaching } else { Previous::Other }),
+                c @ (',' | ';') => (c.to_string(), true, Previous::Other),
+                '.' => (".".into(), true, Previous::Attaching),
+                '-' if previous != Previous::Operand => ("-".into(), false, Previous::Attaching),
+                c => (c.to_string(), false, Previous::Other),
+            },
+        };
+        if !attaches_left && !matches!(previous, Previous::Start | Previous::Attaching) {
+            out.push(' ');
+        }
+        out.push_str(&text);
+        previous = next;
+    }
+    out
 }

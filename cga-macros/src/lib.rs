@@ -114,3 +114,118 @@ pub fn __layouts(_input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     quote!(&[#(#entries),*] as &[(&str, &[&str])]).into()
 }
 
+
+#[cfg(test)]
+mod never_panics {
+    //! Any input becomes code or `compile_error!`: these call the unguarded pipeline, so a
+    //! panic anywhere in it fails the test.
+    use super::pipeline;
+    use proc_macro2::TokenStream;
+    use proptest::prelude::*;
+
+    const ELBOW: &str = "
+        let pw = up(x, y, z);
+        let s1: Sphere = pw - 0.5 * l2 * l2 * einf;
+        let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;
+        let c_e: Circle = s1 ^ s2;
+        let l_sw: Line = dual(e0 ^ pw ^ einf);
+        let pi: Plane = dual(up(0.0, 0.0, 1.0) ^ pw ^ e0 ^ einf);
+        let q: Rotor = cos(0.5 * s) + sin(0.5 * s) * l_sw / norm(l_sw);
+        let pp: PointPair = dual(c_e ^ (q * pi * reverse(q)));
+        let inv = inverse(einf << pp);
+        let pe: Multivector = grade((sqrt(scalar(pp << pp)) - pp) * inv, 1) + 0.0 * e12345;
+        (c_e, pe)
+    ";
+
+    const VOCABULARY: &[&str] = &[
+        "let", "a", "b", "x", "=", ";", ":", "Sphere", "Circle", "Point", "Multivector", "Scalar", "e1", "e0", "einf",
+        "e12", "e31", "e45", "e6", "e11", "+", "-", "*", "^", "<<", ">>", "/", "|", "&", "!", ".", "(", ")", ",", "dual",
+        "reverse", "up", "sqrt", "abs", "grade", "inverse", "norm", "scalar", "sin", "0.5", "0", "2", "5", "6", "{",
+        "}", "[", "]", "'a", "\"s\"", "1e400",
+    ];
+
+    fn expand(source: &str) -> Result<(), String> {
+        let Ok(tokens) = source.parse::<TokenStream>() else {
+            return Ok(()); // not even Rust tokens: the compiler rejects it before cga! runs
+        };
+        match pipeline(tokens) {
+            Ok(emitted) => syn::parse2::<syn::Expr>(emitted.tokens).map(|_| ()).map_err(|e| e.to_string()),
+            Err(error) => {
+                // The error renders as compile_error! tokens.
+                let _ = error.to_compile_error();
+                Ok(())
+            }
+        }
+    }
+
+    #[test]
+    fn every_prefix_of_a_real_block_is_handled() {
+        let tokens: Vec<String> = ELBOW.parse::<TokenStream>().unwrap().into_iter().map(|t| t.to_string()).collect();
+        for end in 0..=tokens.len() {
+            expand(&tokens[..end].join(" ")).unwrap();
+        }
+        let full = pipeline(ELBOW.parse().unwrap());
+        assert!(full.is_ok(), "{:?}", full.err());
+    }
+
+    #[test]
+    fn known_hard_inputs() {
+        for source in [
+            "",
+            ";",
+            "x",
+            "let",
+            "e",
+            "einf",
+            "e0inf ^ e0inf",
+            "1e400 * x",
+            "99999999999999999999999999999999999999999999 * x",
+            "grade(x, 0.5)",
+            "grade(x)",
+            "up()",
+            "up(e1)",
+            "sqrt(0)",
+            "sqrt(4) + sqrt(2) * sqrt(2)",
+            "x / 0",
+            "inverse(0)",
+            "let a: Multivector = a; inverse(a)",
+            "let a: Point = a; let b: Point = a; (a, b, a << b)",
+            "(x,)",
+            "()",
+            "let x = x; x",
+            "let a = 1; let a = a + 1; a",
+            "abs(-x) + signum(0) + signum(-2) + sin(0) + cos(0)",
+            "self.l1 * e1 + std::f64::consts::PI * e2",
+        ] {
+            expand(source).unwrap();
+        }
+    }
+
+    fn expression() -> impl Strategy<Value = String> {
+        let leaf = prop::sample::select(vec!["x", "y", "a", "e1", "e0", "einf", "e23", "2.0", "0.5", "up(x, y, x)"])
+            .prop_map(str::to_string);
+        leaf.prop_recursive(5, 48, 2, |inner| {
+            prop_oneof![
+                (inner.clone(), prop::sample::select(vec!["+", "-", "*", "^", "<<", "/"]), inner.clone())
+                    .prop_map(|(a, op, b)| format!("({a} {op} {b})")),
+                (prop::sample::select(vec!["dual", "reverse", "scalar", "sqrt", "abs", "norm", "inverse", "sin"]), inner)
+                    .prop_map(|(f, a)| format!("{f}({a})")),
+            ]
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+
+        #[test]
+        fn random_token_sequences_never_panic(words in prop::collection::vec(prop::sample::select(VOCABULARY), 0..24)) {
+            prop_assert!(expand(&words.join(" ")).is_ok());
+        }
+
+        #[test]
+        fn random_well_formed_expressions_never_panic(e in expression(), typed in prop::sample::select(vec!["Multivector", "Circle", "Scalar", "Rotor"])) {
+            let block = format!("let a: Multivector = a; let r: {typed} = {e}; let m: Multivector = {e}; (r, m)");
+            prop_assert!(expand(&block).is_ok());
+        }
+    }
+}

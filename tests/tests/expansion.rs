@@ -1,0 +1,93 @@
+//! What `cga!` expands to: straight-line scalar code with the zero terms gone, inspected
+//! through `cga_expansion!` (the same pipeline as `cga!`, returned as data).
+
+use cga_core::{cga, cga_expansion, Circle, Expansion, Multivector};
+
+/// The paper's first lines: the elbow circle as the meet of two spheres.
+const ELBOW_CIRCLE: Expansion = cga_expansion! {
+    let pw = up(pwx, pwy, pwz);
+    let s1: Sphere = pw - 0.5 * l2 * l2 * einf;
+    let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;
+    let c_e: Circle = s1 ^ s2;
+    c_e
+};
+
+fn assert_scalar_only(expansion: &Expansion) {
+    let lines: Vec<&str> = expansion.source.lines().collect();
+    let (value, statements) = lines.split_last().expect("a value line");
+    for statement in statements {
+        assert!(statement.starts_with("let t"), "not a scalar let: {statement}");
+        assert!(!statement.contains('['), "an array in: {statement}");
+    }
+    for forbidden in ["Multivector", "for ", "while ", "loop", "coefficients", "fn ", ".iter"] {
+        assert!(!expansion.source.contains(forbidden), "`{forbidden}` in the expansion:\n{}", expansion.source);
+    }
+    assert!(value.starts_with("::cga_core::Circle {"), "{value}");
+}
+
+#[test]
+fn the_elbow_circle_expands_to_scalar_lets_and_one_struct_literal() {
+    assert_scalar_only(&ELBOW_CIRCLE);
+}
+
+#[test]
+fn the_elbow_circle_has_no_euclidean_bivector_and_costs_a_handful_of_operations() {
+    // s2 has no Euclidean part, so e23 e31 e12 of s1 ^ s2 are exactly zero: constants, not
+    // sums that happen to cancel at run time.
+    for blade in ["e23", "e31", "e12"] {
+        assert!(ELBOW_CIRCLE.source.contains(&format!("{blade}: T::from_f64(0.0)")), "{}", ELBOW_CIRCLE.source);
+    }
+    let ops = ELBOW_CIRCLE.operations;
+    // |pw|² (3 mul, 2 add), L1², L2², and the products with pw: a dense product would need
+    // 5 × 5 = 25 blade products per output blade.
+    assert!(ops.multiplications <= 12, "{ops:?}\n{}", ELBOW_CIRCLE.source);
+    assert!(ops.additions <= 6, "{ops:?}");
+    assert_eq!((ops.divisions, ops.square_roots, ops.trigonometric), (0, 0, 0));
+}
+
+#[test]
+fn cancellations_across_operations_are_found_exactly() {
+    let inner = cga_expansion! { let p = up(x, y, z); p << p };
+    assert_eq!(inner.source, "T::from_f64(0.0)");
+    let outer = cga_expansion! { let p = up(x, y, z); p ^ p };
+    assert_eq!(outer.source, "T::from_f64(0.0)");
+    // √a·√a = a and sin² + cos² = 1.
+    let facts = cga_expansion! { sqrt(a) * sqrt(a) + sin(b) * sin(b) + cos(b) * cos(b) };
+    assert_eq!(facts.source, "T::from_f64(1.0) + a");
+    // A rotor's sandwich of a vector through the origin line stays a vector (grade 3 cancels).
+    let sandwich = cga_expansion! { let r: Rotor = r; let v: Vector = v; let w: Vector = r * v * reverse(r); w };
+    assert!(sandwich.source.ends_with('}'));
+}
+
+#[test]
+fn common_subexpressions_are_computed_once() {
+    // |x|² appears in every einf-carrying coefficient; it is one temporary.
+    let twice = cga_expansion! { let p = up(x, y, z); let q: Sphere = p - 0.5 * r * einf; (p, q) };
+    let squares = twice.source.matches("x * x").count();
+    assert_eq!(squares, 1, "{}", twice.source);
+}
+
+#[test]
+fn the_elbow_circle_matches_the_papers_maple_output() {
+    // C_e = 0.5(1−L1²)(pwx e15 + pwy e25 + pwz e35) − 0.5(1+L1²)(pwx e14 + pwy e24 + pwz e34)
+    //       + 0.5 e45 (pwx² + pwy² + pwz² + L1² − L2²)          (paper, end of section 2)
+    let (pwx, pwy, pwz, l1, l2) = (0.3f64, -1.2, 0.8, 1.4, 1.3);
+    let c: Circle<f64> = cga! {
+        let pw = up(pwx, pwy, pwz);
+        let s1: Sphere = pw - 0.5 * l2 * l2 * einf;
+        let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;
+        let c_e: Circle = s1 ^ s2;
+        c_e
+    };
+    let blade = |name| Multivector::<f64>::blade(name).unwrap();
+    let maple = (blade("e15").scale(pwx) + blade("e25").scale(pwy) + blade("e35").scale(pwz)).scale(0.5 * (1.0 - l1 * l1))
+        - (blade("e14").scale(pwx) + blade("e24").scale(pwy) + blade("e34").scale(pwz)).scale(0.5 * (1.0 + l1 * l1))
+        + blade("e45").scale(0.5 * (pwx * pwx + pwy * pwy + pwz * pwz + l1 * l1 - l2 * l2));
+    cga_tests::assert_close(&Multivector::from(c), &maple, 1e-14);
+}
+
+#[test]
+#[ignore = "prints the elbow circle's expansion for the README"]
+fn print_elbow_circle() {
+    println!("{ELBOW_CIRCLE}");
+}
