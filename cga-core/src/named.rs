@@ -33,6 +33,7 @@ macro_rules! named_type {
         impl<T> $name<T> {
             #[doc = concat!("A `", stringify!($name), "` from its coefficients, in field order.")]
             #[inline]
+            #[allow(clippy::too_many_arguments)] // one argument per blade, in field order
             pub const fn new($($field: T),*) -> Self {
                 Self { $($field),* }
             }

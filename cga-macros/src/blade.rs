@@ -127,7 +127,8 @@ pub enum Lookup {
     NotABlade,
 }
 
-const BASIS_HINT: &str = "the basis is e1 e2 e3 e0 einf (or e1 e2 e3 e4 e5), joined in one name such as e12, e0inf or e123";
+const BASIS_HINT: &str =
+    "the basis is e1 e2 e3 e0 einf (or e1 e2 e3 e4 e5), joined in one name such as e12, e0inf or e123";
 
 /// Classifies an identifier: `e` + indices + optional `inf` is a blade name (valid or not).
 pub fn lookup(name: &str) -> Lookup {
@@ -148,7 +149,9 @@ pub fn lookup(name: &str) -> Lookup {
             '1' | '2' | '3' => BasisVector::Euclidean(c as u8 - b'1'),
             '4' => BasisVector::E4,
             '5' => BasisVector::E5,
-            _ => return Lookup::Invalid(format!("`{name}` is not a blade: there is no basis vector e{c}; {BASIS_HINT}")),
+            _ => {
+                return Lookup::Invalid(format!("`{name}` is not a blade: there is no basis vector e{c}; {BASIS_HINT}"))
+            }
         };
         if factors.contains(&factor) {
             return Lookup::Invalid(format!(

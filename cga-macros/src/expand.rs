@@ -44,7 +44,10 @@ pub struct Expansion {
 }
 
 enum Binding {
-    Value { value: Multivector, ty: Option<&'static NamedType> },
+    Value {
+        value: Multivector,
+        ty: Option<&'static NamedType>,
+    },
     /// The binding's definition had an error (already reported); uses stay silent.
     Poisoned,
 }
@@ -71,7 +74,7 @@ pub fn up(coordinates: &[Polynomial], atoms: &Atoms) -> Multivector {
     blade::from_null_basis(null)
 }
 
-const FUNCTIONS: &str = "dual, reverse, grade, scalar, up, sqrt, abs, signum, sin, cos, norm, inverse";
+const FUNCTIONS: &str = "dual, reverse, grade, scalar, up, down, sqrt, abs, signum, sin, cos, norm, inverse";
 
 /// Evaluates a parsed block.
 pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
@@ -174,7 +177,10 @@ impl Expander {
                 if existing.name != ty.name {
                     self.errors.spanned(
                         &argument,
-                        format!("`{key}` is read as a {} here but as a {} earlier in the block", ty.name, existing.name),
+                        format!(
+                            "`{key}` is read as a {} here but as a {} earlier in the block",
+                            ty.name, existing.name
+                        ),
                     );
                     return None;
                 }
@@ -241,7 +247,9 @@ impl Expander {
             return value;
         }
         let atoms = &mut self.atoms;
-        value.map(|_, p| if p.len() > CUT_TERMS { Polynomial::atom(atoms.intern(Atom::Cut(p.clone()))) } else { p.clone() })
+        value.map(
+            |_, p| if p.len() > CUT_TERMS { Polynomial::atom(atoms.intern(Atom::Cut(p.clone()))) } else { p.clone() },
+        )
     }
 
     fn product(&mut self, left: Multivector, right: Multivector, kind: Product) -> Multivector {
@@ -249,7 +257,13 @@ impl Expander {
         left.product(&right, kind, &self.atoms)
     }
 
-    fn binary(&mut self, op: BinaryOp, left: Multivector, right: Multivector, right_expr: &Expr) -> Option<Multivector> {
+    fn binary(
+        &mut self,
+        op: BinaryOp,
+        left: Multivector,
+        right: Multivector,
+        right_expr: &Expr,
+    ) -> Option<Multivector> {
         Some(match op {
             BinaryOp::Add => left.add(&right),
             BinaryOp::Subtract => left.sub(&right),
@@ -294,18 +308,16 @@ impl Expander {
             "grade" => 2,
             "up" if arguments.len() == 1 => 1,
             "up" => 3,
-            "dual" | "reverse" | "scalar" | "sqrt" | "abs" | "signum" | "sin" | "cos" | "norm" | "inverse" => 1,
+            "dual" | "reverse" | "scalar" | "down" | "sqrt" | "abs" | "signum" | "sin" | "cos" | "norm" | "inverse" => {
+                1
+            }
             _ => {
                 self.errors.spanned(name, format!("unknown cga! function `{function}`; the functions are {FUNCTIONS}"));
                 return None;
             }
         };
         if arguments.len() != arity {
-            let expected = if function == "up" {
-                "3 (x, y, z) or 1 (a Vector)".to_string()
-            } else {
-                arity.to_string()
-            };
+            let expected = if function == "up" { "3 (x, y, z) or 1 (a Vector)".to_string() } else { arity.to_string() };
             self.errors.spanned(
                 &call.tokens,
                 format!("`{function}` takes {expected} argument(s), but {} were given", arguments.len()),
@@ -340,6 +352,7 @@ impl Expander {
                 };
                 up(&coordinates, &self.atoms)
             }
+            "down" => self.down(&x, argument)?,
             "sqrt" => {
                 let s = self.scalar_argument(&x, "`sqrt`", argument)?;
                 Multivector::scalar(self.sqrt(s, argument)?)
@@ -394,6 +407,50 @@ impl Expander {
             }
             _ => return None,
         })
+    }
+
+    /// `down(x)`: the Euclidean position `x_E / (−einf ⌋ x)` of a point (or a sphere's centre)
+    /// given as any grade-1 value with a non-zero e0. Each coordinate is cut into a named
+    /// temporary, so `up(down(x))` is a point whose nullness the expander knows exactly.
+    fn down(&mut self, x: &Multivector, argument: &Expr) -> Option<Multivector> {
+        let null = blade::to_null_basis(x);
+        let vector_part = NullBlade::all().filter(|b| b.grade() == 1).collect::<Vec<_>>();
+        if let Some(other) = null.keys().find(|b| !vector_part.contains(b)) {
+            self.errors.spanned(
+                &argument.tokens,
+                format!("`down` needs a point (a grade-1 value), but this value has the blade {}", other.name()),
+            );
+            return None;
+        }
+        let weight = null.get(&NullBlade::ORIGIN).cloned().unwrap_or_default();
+        if weight.is_zero() {
+            self.errors.spanned(
+                &argument.tokens,
+                "`down` needs a point, but this value's e0 coefficient is exactly 0 (a plane or a point at infinity)",
+            );
+            return None;
+        }
+        let mut coordinates = Vec::new();
+        for i in 0..3 {
+            let euclidean =
+                null.get(&NullBlade { euclidean: 1 << i, ..NullBlade::SCALAR }).cloned().unwrap_or_default();
+            let position = if weight == Polynomial::constant(Rational::ONE) {
+                euclidean
+            } else {
+                self.divide(Multivector::scalar(euclidean), weight.clone(), argument)?.coefficient(0)
+            };
+            coordinates.push((1u8 << i, self.named(position)));
+        }
+        Some(Multivector::from_terms(coordinates))
+    }
+
+    /// A polynomial as a named temporary, unless it already is a single atom or constant.
+    fn named(&mut self, p: Polynomial) -> Polynomial {
+        match p.as_single_term() {
+            Some((monomial, _)) if monomial.len() <= 1 => p,
+            _ if p.is_zero() => p,
+            _ => Polynomial::atom(self.atoms.intern(Atom::Cut(p))),
+        }
     }
 
     fn grade(&mut self, value: &Expr, k: &Expr) -> Option<Multivector> {

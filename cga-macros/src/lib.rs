@@ -114,7 +114,6 @@ pub fn __layouts(_input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     quote!(&[#(#entries),*] as &[(&str, &[&str])]).into()
 }
 
-
 #[cfg(test)]
 mod never_panics {
     //! Any input becomes code or `compile_error!`: these call the unguarded pipeline, so a
@@ -138,10 +137,62 @@ mod never_panics {
     ";
 
     const VOCABULARY: &[&str] = &[
-        "let", "a", "b", "x", "=", ";", ":", "Sphere", "Circle", "Point", "Multivector", "Scalar", "e1", "e0", "einf",
-        "e12", "e31", "e45", "e6", "e11", "+", "-", "*", "^", "<<", ">>", "/", "|", "&", "!", ".", "(", ")", ",", "dual",
-        "reverse", "up", "sqrt", "abs", "grade", "inverse", "norm", "scalar", "sin", "0.5", "0", "2", "5", "6", "{",
-        "}", "[", "]", "'a", "\"s\"", "1e400",
+        "let",
+        "a",
+        "b",
+        "x",
+        "=",
+        ";",
+        ":",
+        "Sphere",
+        "Circle",
+        "Point",
+        "Multivector",
+        "Scalar",
+        "e1",
+        "e0",
+        "einf",
+        "e12",
+        "e31",
+        "e45",
+        "e6",
+        "e11",
+        "+",
+        "-",
+        "*",
+        "^",
+        "<<",
+        ">>",
+        "/",
+        "|",
+        "&",
+        "!",
+        ".",
+        "(",
+        ")",
+        ",",
+        "dual",
+        "reverse",
+        "up",
+        "sqrt",
+        "abs",
+        "grade",
+        "inverse",
+        "norm",
+        "scalar",
+        "sin",
+        "0.5",
+        "0",
+        "2",
+        "5",
+        "6",
+        "{",
+        "}",
+        "[",
+        "]",
+        "'a",
+        "\"s\"",
+        "1e400",
     ];
 
     fn expand(source: &str) -> Result<(), String> {
@@ -208,7 +259,10 @@ mod never_panics {
             prop_oneof![
                 (inner.clone(), prop::sample::select(vec!["+", "-", "*", "^", "<<", "/"]), inner.clone())
                     .prop_map(|(a, op, b)| format!("({a} {op} {b})")),
-                (prop::sample::select(vec!["dual", "reverse", "scalar", "sqrt", "abs", "norm", "inverse", "sin"]), inner)
+                (
+                    prop::sample::select(vec!["dual", "reverse", "scalar", "sqrt", "abs", "norm", "inverse", "sin"]),
+                    inner
+                )
                     .prop_map(|(f, a)| format!("{f}({a})")),
             ]
         })

@@ -120,7 +120,9 @@ pub fn parse_block(tokens: TokenStream) -> Result<Block, syn::Error> {
                  the block's last expression, without a semicolon",
             ),
             Stmt::Item(item) => errors.spanned(item, "items are not part of a cga! block: define them outside it"),
-            Stmt::Macro(mac) => errors.spanned(mac, "macros are not part of a cga! block: compute the value before the block"),
+            Stmt::Macro(mac) => {
+                errors.spanned(mac, "macros are not part of a cga! block: compute the value before the block")
+            }
         }
     }
     let Some(tail_expr) = tail else {
@@ -225,7 +227,10 @@ fn parse_expr(expr: RustExpr, errors: &mut Errors) -> Option<Expr> {
         RustExpr::Unary(unary) => match unary.op {
             UnOp::Neg(_) => ExprKind::Negate(Box::new(parse_expr(*unary.expr, errors)?)),
             op => {
-                errors.spanned(op, "the only unary operator of cga! is `-`; use `reverse(x)` or `dual(x)` for the others");
+                errors.spanned(
+                    op,
+                    "the only unary operator of cga! is `-`; use `reverse(x)` or `dual(x)` for the others",
+                );
                 return None;
             }
         },

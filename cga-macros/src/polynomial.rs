@@ -69,10 +69,7 @@ impl Rational {
     }
 
     pub fn abs(self) -> Rational {
-        Rational {
-            num: self.num.abs(),
-            den: self.den,
-        }
+        Rational { num: self.num.abs(), den: self.den }
     }
 
     fn combine(self, other: Rational, op: impl Fn(i128, i128, i128, i128) -> Option<(i128, i128)>) -> Rational {
@@ -94,10 +91,7 @@ impl Rational {
     }
 
     pub fn neg(self) -> Rational {
-        Rational {
-            num: -self.num,
-            den: self.den,
-        }
+        Rational { num: -self.num, den: self.den }
     }
 
     pub fn mul(self, other: Rational) -> Rational {
@@ -206,7 +200,10 @@ pub enum Access {
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub enum Atom {
     /// A scalar read from the `param`-th Rust input.
-    Input { param: usize, access: Access },
+    Input {
+        param: usize,
+        access: Access,
+    },
     Sqrt(Polynomial),
     Abs(Polynomial),
     Signum(Polynomial),
@@ -319,9 +316,7 @@ impl Polynomial {
         if factor.is_zero() {
             return Polynomial::zero();
         }
-        Polynomial {
-            terms: self.terms.iter().map(|(m, &c)| (m.clone(), c.mul(factor))).collect(),
-        }
+        Polynomial { terms: self.terms.iter().map(|(m, &c)| (m.clone(), c.mul(factor))).collect() }
     }
 
     /// The product, with every square an atom's facts know rewritten.
@@ -348,9 +343,7 @@ impl Polynomial {
     /// True when the polynomial is `≥ 0` for every input: each term has a positive
     /// coefficient and only even powers of atoms that are not known to be non-negative.
     pub fn is_nonnegative(&self, atoms: &Atoms) -> bool {
-        self.terms().all(|(m, c)| {
-            !c.is_negative() && m.iter().all(|&(a, e)| e % 2 == 0 || atoms.is_nonnegative(a))
-        })
+        self.terms().all(|(m, c)| !c.is_negative() && m.iter().all(|&(a, e)| e % 2 == 0 || atoms.is_nonnegative(a)))
     }
 }
 

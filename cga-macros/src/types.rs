@@ -36,10 +36,7 @@ pub const NAMED_TYPES: &[NamedType] = &[
     NamedType { name: "Vector", storage: Storage::Blades { fields: &["e1", "e2", "e3"], fixed: &[] } },
     NamedType { name: "Point", storage: Storage::Point },
     NamedType { name: "Rotor", storage: Storage::Blades { fields: &["scalar", "e23", "e31", "e12"], fixed: &[] } },
-    NamedType {
-        name: "Sphere",
-        storage: Storage::Blades { fields: &["e1", "e2", "e3", "einf"], fixed: &[("e0", 1)] },
-    },
+    NamedType { name: "Sphere", storage: Storage::Blades { fields: &["e1", "e2", "e3", "einf"], fixed: &[("e0", 1)] } },
     NamedType { name: "Plane", storage: Storage::Blades { fields: &["e1", "e2", "e3", "einf"], fixed: &[] } },
     NamedType {
         name: "Line",
@@ -135,9 +132,7 @@ impl NamedType {
                 let coordinates: Vec<Polynomial> = POINT_FIELDS.iter().map(|(f, _)| read(Access::Field(f))).collect();
                 crate::expand::up(&coordinates, atoms)
             }
-            Storage::Dense => {
-                Multivector::from_terms((0u8..32).map(|mask| (mask, read(Access::Index(mask)))))
-            }
+            Storage::Dense => Multivector::from_terms((0u8..32).map(|mask| (mask, read(Access::Index(mask))))),
         }
     }
 

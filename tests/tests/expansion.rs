@@ -80,7 +80,8 @@ fn the_elbow_circle_matches_the_papers_maple_output() {
         c_e
     };
     let blade = |name| Multivector::<f64>::blade(name).unwrap();
-    let maple = (blade("e15").scale(pwx) + blade("e25").scale(pwy) + blade("e35").scale(pwz)).scale(0.5 * (1.0 - l1 * l1))
+    let maple = (blade("e15").scale(pwx) + blade("e25").scale(pwy) + blade("e35").scale(pwz))
+        .scale(0.5 * (1.0 - l1 * l1))
         - (blade("e14").scale(pwx) + blade("e24").scale(pwy) + blade("e34").scale(pwz)).scale(0.5 * (1.0 + l1 * l1))
         + blade("e45").scale(0.5 * (pwx * pwx + pwy * pwy + pwz * pwz + l1 * l1 - l2 * l2));
     cga_tests::assert_close(&Multivector::from(c), &maple, 1e-14);

@@ -15,7 +15,10 @@ fn runner() -> TestRunner {
 
 /// Runs one property: `case` turns 64 random coefficients into (`cga!` result, reference).
 /// Not generic, so the 700 tests below share one compiled test runner.
-fn check(case: &dyn Fn(&[f64]) -> (Multivector<f64>, Multivector<f64>)) {
+/// `cga!`'s result and the reference's, for one set of random coefficients.
+type Case<'a> = &'a dyn Fn(&[f64]) -> (Multivector<f64>, Multivector<f64>);
+
+fn check(case: Case) {
     runner()
         .run(&vec(-2.0..2.0f64, 64), |values| {
             let (actual, expected) = case(&values);
@@ -35,7 +38,10 @@ fn check_binary<A: Sample, B: Sample>(
     });
 }
 
-fn check_unary<A: Sample>(through_cga: impl Fn(A) -> Multivector<f64>, reference: impl Fn(Multivector<f64>) -> Multivector<f64>) {
+fn check_unary<A: Sample>(
+    through_cga: impl Fn(A) -> Multivector<f64>,
+    reference: impl Fn(Multivector<f64>) -> Multivector<f64>,
+) {
     check(&|values| {
         let a = A::sample(values);
         (through_cga(a), reference(a.into()))
@@ -196,7 +202,10 @@ mod scalar_functions {
     use super::*;
 
     fn check(through_cga: impl Fn(f64) -> f64, reference: impl Fn(f64) -> f64) {
-        check_unary::<f64>(|s| Multivector::scalar(through_cga(s)), |s| Multivector::scalar(reference(s.scalar_part())));
+        check_unary::<f64>(
+            |s| Multivector::scalar(through_cga(s)),
+            |s| Multivector::scalar(reference(s.scalar_part())),
+        );
     }
 
     #[test]
