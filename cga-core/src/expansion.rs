@@ -19,6 +19,8 @@ pub struct OperationCount {
     pub trigonometric: usize,
     /// `abs` and `signum` calls.
     pub sign_functions: usize,
+    /// `max` and `min` calls.
+    pub comparisons: usize,
 }
 
 /// The generated code of a `cga!` block and its cost.
@@ -47,13 +49,14 @@ impl fmt::Display for OperationCount {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} mul, {} add, {} div, {} sqrt, {} sin/cos, {} abs/signum, {} neg",
+            "{} mul, {} add, {} div, {} sqrt, {} sin/cos, {} abs/signum, {} max/min, {} neg",
             self.multiplications,
             self.additions,
             self.divisions,
             self.square_roots,
             self.trigonometric,
             self.sign_functions,
+            self.comparisons,
             self.negations
         )
     }

@@ -32,6 +32,10 @@ pub trait Scalar:
     fn sin(self) -> Self;
     /// The cosine (radians).
     fn cos(self) -> Self;
+    /// The larger of two values (the other one if either is NaN, as `f64::max`).
+    fn max(self, other: Self) -> Self;
+    /// The smaller of two values (the other one if either is NaN, as `f64::min`).
+    fn min(self, other: Self) -> Self;
 }
 
 macro_rules! float_scalar {
@@ -60,6 +64,14 @@ macro_rules! float_scalar {
             #[inline(always)]
             fn cos(self) -> Self {
                 <$t>::cos(self)
+            }
+            #[inline(always)]
+            fn max(self, other: Self) -> Self {
+                <$t>::max(self, other)
+            }
+            #[inline(always)]
+            fn min(self, other: Self) -> Self {
+                <$t>::min(self, other)
             }
         }
     };

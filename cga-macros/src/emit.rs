@@ -20,6 +20,8 @@ enum Function {
     Signum,
     Sin,
     Cos,
+    Max,
+    Min,
 }
 
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
@@ -32,13 +34,15 @@ enum Node {
     Div(NodeId, NodeId),
     Neg(NodeId),
     Call(Function, NodeId),
+    /// A two-argument function (`max`, `min`).
+    Call2(Function, NodeId, NodeId),
 }
 
 impl Node {
     fn children(&self) -> Vec<NodeId> {
         match *self {
             Node::Constant(_) | Node::Input(..) => Vec::new(),
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => vec![a, b],
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) | Node::Call2(_, a, b) => vec![a, b],
             Node::Neg(a) | Node::Call(_, a) => vec![a],
         }
     }
@@ -56,6 +60,8 @@ pub struct OperationCount {
     pub trigonometric: usize,
     /// `abs` and `signum` calls.
     pub sign_functions: usize,
+    /// `max` and `min` calls.
+    pub comparisons: usize,
 }
 
 /// A variable of the factored form: an atom, or its reciprocal.
@@ -180,6 +186,12 @@ impl Graph {
             Atom::Signum(p) => call(self, Function::Signum, p),
             Atom::Sin(p) => call(self, Function::Sin, p),
             Atom::Cos(p) => call(self, Function::Cos, p),
+            Atom::Max(a, b) | Atom::Min(a, b) => {
+                let function =
+                    if matches!(atoms.definition(atom), Atom::Max(..)) { Function::Max } else { Function::Min };
+                let (a, b) = (self.polynomial(atoms, a), self.polynomial(atoms, b));
+                self.node(Node::Call2(function, a, b))
+            }
             Atom::Cut(p) => self.polynomial(atoms, p),
         };
         self.atom_nodes.insert(atom, id);
@@ -345,6 +357,7 @@ pub fn emit(expansion: &Expansion) -> Emitted {
             Node::Call(Function::Sqrt, _) => operations.square_roots += 1,
             Node::Call(Function::Sin | Function::Cos, _) => operations.trigonometric += 1,
             Node::Call(Function::Abs | Function::Signum, _) => operations.sign_functions += 1,
+            Node::Call(Function::Max | Function::Min, _) | Node::Call2(..) => operations.comparisons += 1,
             Node::Constant(_) | Node::Input(..) => {}
         }
     }
@@ -407,12 +420,17 @@ pub fn emit(expansion: &Expansion) -> Emitted {
                         let function = format_ident!("{}", format!("{function:?}").to_lowercase());
                         quote!(T::#function(#a))
                     }
+                    Node::Call2(function, a, b) => {
+                        let (a, b) = (operand(a), operand(b));
+                        let function = format_ident!("{}", format!("{function:?}").to_lowercase());
+                        quote!(T::#function(#a, #b))
+                    }
                     Node::Constant(_) | Node::Input(..) => unreachable!("handled above"),
                 }
             }
         };
         let simple = matches!(graph.nodes[id], Node::Constant(_) | Node::Input(..));
-        if simple || (uses[id] <= 1 && !matches!(graph.nodes[id], Node::Call(..) | Node::Div(..))) {
+        if simple || (uses[id] <= 1 && !matches!(graph.nodes[id], Node::Call(..) | Node::Call2(..) | Node::Div(..))) {
             // Single-use nodes are inlined, parenthesised so precedence is explicit.
             names.insert(id, if simple { expression.clone() } else { quote!((#expression)) });
             bare.insert(id, expression);

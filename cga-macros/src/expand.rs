@@ -74,7 +74,7 @@ pub fn up(coordinates: &[Polynomial], atoms: &Atoms) -> Multivector {
     blade::from_null_basis(null)
 }
 
-const FUNCTIONS: &str = "dual, reverse, grade, scalar, up, down, sqrt, abs, signum, sin, cos, norm, inverse";
+const FUNCTIONS: &str = "dual, reverse, grade, scalar, up, down, sqrt, abs, signum, sin, cos, max, min, norm, inverse";
 
 /// Evaluates a parsed block.
 pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
@@ -91,7 +91,11 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
             expander.errors.spanned(&statement.name, format!("`{name}` is a blade name and cannot be rebound"));
             continue;
         }
-        let binding = expander.evaluate_let(statement.ty.as_ref(), &statement.value);
+        let binding = match expander.evaluate_let(statement.ty.as_ref(), &statement.value) {
+            // Large coefficients are cut once, here, so every later use shares the temporaries.
+            Binding::Value { value, ty } => Binding::Value { value: expander.bounded(value), ty },
+            Binding::Poisoned => Binding::Poisoned,
+        };
         expander.bindings.insert(name, binding);
     }
     let mut outputs = Vec::new();
@@ -246,10 +250,20 @@ impl Expander {
         if value.largest_coefficient() <= CUT_TERMS {
             return value;
         }
-        let atoms = &mut self.atoms;
-        value.map(
-            |_, p| if p.len() > CUT_TERMS { Polynomial::atom(atoms.intern(Atom::Cut(p.clone()))) } else { p.clone() },
-        )
+        value.map(|_, p| if p.len() > CUT_TERMS { self.cut(p) } else { p.clone() })
+    }
+
+    /// `p` as `c · t` with `t` a named temporary for `p / c`. The scale is pulled out so that
+    /// `p`, `−p` and `2p` share one temporary and still cancel against each other.
+    fn cut(&mut self, p: &Polynomial) -> Polynomial {
+        let Some((_, scale)) = p.terms().next() else {
+            return Polynomial::zero();
+        };
+        let Some(inverse) = scale.recip() else {
+            return p.clone();
+        };
+        let atom = self.atoms.intern(Atom::Cut(p.scale(inverse)));
+        Polynomial::atom(atom).scale(scale)
     }
 
     fn product(&mut self, left: Multivector, right: Multivector, kind: Product) -> Multivector {
@@ -295,8 +309,16 @@ impl Expander {
         let inverse = match divisor.single_term_recip() {
             Some(inverse) => inverse,
             None => {
-                let cut = self.atoms.intern(Atom::Cut(divisor));
-                Polynomial::term(vec![(cut, -1)], Rational::ONE)
+                // divisor = c · t, so 1/divisor = t⁻¹ / c.
+                let cut = self.cut(&divisor);
+                let Some((monomial, scale)) = cut.as_single_term() else {
+                    return Some(value.scale(&cut, &self.atoms));
+                };
+                let Some(inverse) = scale.recip() else {
+                    return None;
+                };
+                let atom = monomial.first().map_or(0, |&(a, _)| a);
+                Polynomial::term(vec![(atom, -1)], inverse)
             }
         };
         Some(value.scale(&inverse, &self.atoms))
@@ -305,7 +327,7 @@ impl Expander {
     fn call(&mut self, name: &Ident, arguments: &[Expr], call: &Expr) -> Option<Multivector> {
         let function = name.to_string();
         let arity = match function.as_str() {
-            "grade" => 2,
+            "grade" | "max" | "min" => 2,
             "up" if arguments.len() == 1 => 1,
             "up" => 3,
             "dual" | "reverse" | "scalar" | "down" | "sqrt" | "abs" | "signum" | "sin" | "cos" | "norm" | "inverse" => {
@@ -367,6 +389,18 @@ impl Expander {
                     // Rust's `signum(0.0)` is 1.
                     Some(c) => Polynomial::constant(if c.is_negative() { Rational::ONE.neg() } else { Rational::ONE }),
                     None => Polynomial::atom(self.atoms.intern(Atom::Signum(s))),
+                })
+            }
+            "max" | "min" => {
+                let a = self.scalar_argument(&x, &format!("`{function}`"), argument)?;
+                let b = self.scalar_argument(&values[1], &format!("`{function}`"), &arguments[1])?;
+                Multivector::scalar(match (a.as_constant(), b.as_constant()) {
+                    (Some(a), Some(b)) => {
+                        Polynomial::constant(if a.less_than(b) == (function == "max") { b } else { a })
+                    }
+                    _ if a == b => a,
+                    _ if function == "max" => Polynomial::atom(self.atoms.intern(Atom::Max(a, b))),
+                    _ => Polynomial::atom(self.atoms.intern(Atom::Min(a, b))),
                 })
             }
             "sin" | "cos" => {
@@ -449,7 +483,7 @@ impl Expander {
         match p.as_single_term() {
             Some((monomial, _)) if monomial.len() <= 1 => p,
             _ if p.is_zero() => p,
-            _ => Polynomial::atom(self.atoms.intern(Atom::Cut(p))),
+            _ => self.cut(&p),
         }
     }
 

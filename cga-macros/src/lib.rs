@@ -67,6 +67,7 @@ fn expand_cga_expansion(input: TokenStream) -> TokenStream {
                 negations,
                 trigonometric,
                 sign_functions,
+                comparisons,
             } = operations;
             quote! {
                 ::cga_core::Expansion {
@@ -79,6 +80,7 @@ fn expand_cga_expansion(input: TokenStream) -> TokenStream {
                         negations: #negations,
                         trigonometric: #trigonometric,
                         sign_functions: #sign_functions,
+                        comparisons: #comparisons,
                     },
                 }
             }

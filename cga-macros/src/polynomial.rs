@@ -13,7 +13,7 @@ use std::fmt;
 
 /// An exact rational number. `den == 0` marks a value whose arithmetic overflowed `i128`;
 /// it is never zero and never one, and the expander reports it as an error.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Rational {
     num: i128,
     den: i128,
@@ -66,6 +66,15 @@ impl Rational {
 
     pub fn is_negative(self) -> bool {
         self.num < 0
+    }
+
+    /// `self < other` by value (denominators are positive).
+    pub fn less_than(self, other: Rational) -> bool {
+        self.sub(other).is_negative()
+    }
+
+    pub fn sub(self, other: Rational) -> Rational {
+        self.add(other.neg())
     }
 
     pub fn abs(self) -> Rational {
@@ -209,6 +218,8 @@ pub enum Atom {
     Signum(Polynomial),
     Sin(Polynomial),
     Cos(Polynomial),
+    Max(Polynomial, Polynomial),
+    Min(Polynomial, Polynomial),
     /// A named temporary standing for a polynomial too large, or too often divided by, to
     /// inline (the design's "cut the expression graph").
     Cut(Polynomial),
@@ -396,7 +407,7 @@ impl Atoms {
                 let cos = Polynomial::atom(self.intern(Atom::Cos(p.clone())));
                 Some(Polynomial::constant(Rational::ONE).sub(&cos.mul(&cos, self)))
             }
-            Atom::Input { .. } | Atom::Cos(_) | Atom::Cut(_) => None,
+            Atom::Input { .. } | Atom::Cos(_) | Atom::Max(..) | Atom::Min(..) | Atom::Cut(_) => None,
         };
         let id = self.definitions.len() as AtomId;
         self.definitions.push(atom.clone());
@@ -406,7 +417,12 @@ impl Atoms {
     }
 
     fn is_nonnegative(&self, id: AtomId) -> bool {
-        matches!(self.definition(id), Atom::Sqrt(_) | Atom::Abs(_))
+        match self.definition(id) {
+            Atom::Sqrt(_) | Atom::Abs(_) => true,
+            Atom::Max(a, b) => a.is_nonnegative(self) || b.is_nonnegative(self),
+            Atom::Min(a, b) => a.is_nonnegative(self) && b.is_nonnegative(self),
+            _ => false,
+        }
     }
 
     /// Rewrites `coefficient · monomial` with the atoms' square facts until none applies.

@@ -1,0 +1,97 @@
+//! The paper's algorithm as one `cga!` block, generic over the scalar type.
+
+use cga_core::{cga, Rotor, Scalar, Vector};
+
+/// The shoulder and elbow rotors and the elbow position for a wrist target at distance `d`
+/// in the unit direction `n`, arm lengths `l1`, `l2` (with `delta = (l1 − l2)(l1 + l2)`,
+/// computed factored by the caller so that it is exactly 0 for equal lengths), a swivel
+/// angle, and the swivel reference point `r` (`+Z`, or the fallback for targets on the Z axis).
+///
+/// The target comes as distance and direction so that the expansion's polynomials in the
+/// direction stay of size 1: in `f32`, |pw|⁸ underflows for targets 1e-5 from the shoulder.
+///
+/// Inputs must be valid: `0 < d`, `|l1 − l2| ≤ d ≤ l1 + l2` up to rounding (the radicands
+/// are clamped), and `n × r ≠ 0`.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn solve_arm<T: Scalar>(
+    d: T,
+    nx: T,
+    ny: T,
+    nz: T,
+    l1: T,
+    l2: T,
+    delta: T,
+    swivel: T,
+    rx: T,
+    ry: T,
+    rz: T,
+) -> (Rotor<T>, Rotor<T>, Vector<T>) {
+    cga! {
+        // ── Step 1: the elbow point ─────────────────────────────────────────────────────
+        let n: Vector = nx * e1 + ny * e2 + nz * e3;
+        let w: Vector = d * n;
+        let pw = up(w);
+        let s1: Sphere = pw - 0.5 * l2 * l2 * einf;          // about the wrist, radius L2
+        let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;    // about the shoulder, radius L1
+        let c_e: Circle = s1 ^ s2;                           // the elbow circle
+        let l_sw: Line = dual(e0 ^ up(n) ^ einf);            // shoulder → wrist, unit
+        let pe2 = up(rx, ry, rz);                            // swivel reference point (+Z)
+        let pi_swivel_0: Plane = dual(pe2 ^ up(n) ^ e0 ^ einf);
+        let q_swivel: Rotor = cos(0.5 * swivel) + sin(0.5 * swivel) * l_sw;
+        let pi_swivel: Plane = q_swivel * pi_swivel_0 * reverse(q_swivel);
+        // The paper splits the point pair dual(c_e ^ pi_swivel) with (√(PP·PP) − PP)/(einf⌋PP);
+        // at full extension PP degenerates and that divides 0 by 0. The same point is the
+        // circle's centre plus its radius along the swivel direction: the centre is where the
+        // circle's plane (s1 − s2, the radical plane) meets l_sw, the direction is the
+        // swivel plane's normal turned about l_sw, and the squared radius is clamped at 0.
+        // s1 − s2 = w + ½(|w|² + L1² − L2²) einf, written with L1² − L2² as the factored
+        // delta: near the shoulder (|w| → 0 with L1 = L2) the centre ½(1 + delta/|w|²)·w
+        // would otherwise divide the rounding error of L1² − L2² by |w|².
+        let pi_circle: Plane = w + 0.5 * ((w << w) + delta) * einf;
+        let centre: Vector = -(pi_circle << e0) / (pi_circle << pi_circle) * w;
+        let radius_squared = max(l1 * l1 - (centre << centre), 0.0);
+        let towards: Vector = pi_swivel << l_sw;
+        let p_e: Vector = centre + sqrt(radius_squared) / norm(towards) * towards;
+        let pe = up(p_e);
+
+        // ── Step 2: the elbow quaternion ───────────────────────────────────────────────
+        let l_se: Line = dual(e0 ^ pe ^ einf);
+        let l_ew: Line = dual(pe ^ pw ^ einf);
+        // cos θ4 as in the paper; sin θ4 from the same two directions, so the half angle
+        // comes from (1 + cos, sin) or (sin, 1 − cos), whichever is far from 0, instead of
+        // the paper's √((1 ± c4)/2), which loses half the digits near a straight arm.
+        let c4 = -scalar(l_se << l_ew) / (l1 * l2);
+        let s4 = norm(p_e ^ w) / (l1 * l2);
+        let h4 = signum(c4);
+        let a4 = 0.5 * (1.0 + h4) * (1.0 + c4) + 0.5 * (1.0 - h4) * s4;
+        let b4 = 0.5 * (1.0 + h4) * s4 + 0.5 * (1.0 - h4) * (1.0 - c4);
+        let qe: Rotor = (a4 + b4 * e32) / sqrt(a4 * a4 + b4 * b4);
+
+        // ── Step 3: rotate until the elbow position matches ────────────────────────────
+        // The paper's middle line l_m = pi_e ^ pi_m vanishes quadratically as p_e → p_ze and
+        // has no direction at p_e = −p_ze. The same line is the one through the origin and
+        // the midpoint of p_ze and p_e; taking p_ze on the elbow's side of the xy-plane
+        // (σ = ±1, then turning by π about x when σ = −1) keeps |p_ze + p_e| ≥ √2·L1.
+        let sigma = signum(scalar(p_e << e3));
+        let p_ze = up(0.0, 0.0, sigma * l1);
+        let l_m: Line = dual(e0 ^ (p_ze + pe) ^ einf);
+        let flip: Rotor = 0.5 * (1.0 + sigma) + 0.5 * (1.0 - sigma) * e32;
+        let q12: Rotor = l_m / norm(l_m) * flip;
+
+        // ── Step 4: the shoulder quaternion ────────────────────────────────────────────
+        // pi_yz2 is the rotated yz-plane (normal q12 e1); the twist q3 about the upper arm
+        // turns it onto the swivel plane. Its cosine and sine come from the rotated x and
+        // y normals, so no _sign = 0/0 arises when the wrist lies on pi_yz2.
+        let pi_yz2: Plane = q12 * e1 * reverse(q12);
+        let pi_xz2: Plane = q12 * e2 * reverse(q12);
+        let c3 = -scalar(pi_yz2 << pi_swivel) / norm(pi_swivel);
+        let s3 = -scalar(pi_xz2 << pi_swivel) / norm(pi_swivel);
+        let h3 = signum(c3);
+        let a3 = 0.5 * (1.0 + h3) * (1.0 + c3) + 0.5 * (1.0 - h3) * s3;
+        let b3 = 0.5 * (1.0 + h3) * s3 + 0.5 * (1.0 - h3) * (1.0 - c3);
+        let q3: Rotor = (a3 + b3 * e21) / sqrt(a3 * a3 + b3 * b3);
+        let qs: Rotor = q12 * q3;
+        (qs, qe, p_e)
+    }
+}

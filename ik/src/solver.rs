@@ -1,0 +1,316 @@
+//! The public solver: input checks, the degenerate cases, and the f32/f64 twins.
+
+use glam::{DQuat, DVec3, Quat, Vec3};
+
+use crate::core::solve_arm;
+use crate::IkError;
+
+macro_rules! arm_solver {
+    (
+        $Arm:ident, $Pose:ident, $Pose7:ident, $solve:ident, $t:ident, $Vec3:ident, $Quat:ident,
+        tolerance: $tolerance:expr, zero_wrist: $zero_wrist:expr, axis: $axis:expr
+    ) => {
+        /// An arm: the upper arm `L1` from the shoulder (at the origin) to the elbow, and the
+        /// forearm `L2` from the elbow to the wrist.
+        ///
+        #[doc = concat!("The `", stringify!($t), "` solver; see the crate documentation for the conventions.")]
+        ///
+        /// ```
+        #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.4, 1.3)?;")]
+        #[doc = concat!("let pose = arm.solve(glam::", stringify!($Vec3), "::new(1.1, 1.1, 1.1), 0.5)?;")]
+        /// let (elbow, wrist) = arm.forward(&pose);
+        /// assert!((wrist - elbow).length() - 1.3 < 1e-5);
+        /// # Ok::<(), ik::IkError>(())
+        /// ```
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $Arm {
+            l1: $t,
+            l2: $t,
+        }
+
+        /// The joint rotations of a solved arm: the shoulder's three degrees of freedom and
+        /// the elbow's hinge (`elbow = from_rotation_x(θ4)`, `θ4 ∈ [0, π]`).
+        ///
+        /// ```
+        #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.0, 1.0)?;")]
+        #[doc = concat!("let pose: ik::", stringify!($Pose), " = arm.solve(glam::", stringify!($Vec3), "::new(0.0, 1.0, 1.0), 0.0)?;")]
+        /// assert!(pose.shoulder.is_normalized() && pose.elbow.w >= 0.0);
+        /// # Ok::<(), ik::IkError>(())
+        /// ```
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $Pose {
+            /// The shoulder's rotation (unit, `w ≥ 0`).
+            pub shoulder: $Quat,
+            /// The elbow's rotation about the upper arm's local `+X` (unit, `w ≥ 0`).
+            pub elbow: $Quat,
+        }
+
+        /// A full 7-DOF pose: shoulder (3), elbow (1) and wrist (3), from
+        #[doc = concat!("[`", stringify!($Arm), "::solve_hand`].")]
+        ///
+        /// The hand frame sits at the wrist; in the zero pose it is aligned with the world
+        /// frame (so the hand points along the forearm, `+Z`). `shoulder * elbow * wrist` is the
+        /// hand's world orientation.
+        ///
+        /// ```
+        #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.4, 1.3)?;")]
+        #[doc = concat!("let hand = glam::", stringify!($Quat), "::from_rotation_y(0.3);")]
+        #[doc = concat!("let pose = arm.solve_hand(glam::", stringify!($Vec3), "::new(0.5, 0.5, 1.5), hand, 0.0)?;")]
+        /// assert!((pose.shoulder * pose.elbow * pose.wrist).abs_diff_eq(hand, 1e-5));
+        /// # Ok::<(), ik::IkError>(())
+        /// ```
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $Pose7 {
+            /// The shoulder's rotation (unit, `w ≥ 0`).
+            pub shoulder: $Quat,
+            /// The elbow's rotation about local `+X` (unit, `w ≥ 0`).
+            pub elbow: $Quat,
+            /// The wrist's rotation relative to the forearm (unit, `w ≥ 0`).
+            pub wrist: $Quat,
+        }
+
+        /// A unit quaternion with `w ≥ 0` (the same rotation).
+        fn canonical(q: $Quat) -> $Quat {
+            let q = q.normalize();
+            if q.w < 0.0 {
+                -q
+            } else {
+                q
+            }
+        }
+
+        impl $Arm {
+            /// The boundary tolerance, relative to `L1 + L2`: targets outside the reachable
+            /// shell by at most this much are solved as if on its boundary.
+            pub const TOLERANCE: $t = $tolerance;
+
+            /// An arm with upper arm `l1` and forearm `l2`; both must be finite and positive.
+            ///
+            /// ```
+            #[doc = concat!("assert!(ik::", stringify!($Arm), "::new(1.4, 1.3).is_ok());")]
+            #[doc = concat!("assert_eq!(ik::", stringify!($Arm), "::new(0.0, 1.3), Err(ik::IkError::InvalidLength));")]
+            #[doc = concat!("assert_eq!(ik::", stringify!($Arm), "::new(", stringify!($t), "::NAN, 1.3), Err(ik::IkError::InvalidLength));")]
+            /// ```
+            pub fn new(l1: $t, l2: $t) -> Result<Self, IkError> {
+                let valid = |l: $t| l.is_finite() && l > 0.0;
+                if valid(l1) && valid(l2) {
+                    Ok($Arm { l1, l2 })
+                } else {
+                    Err(IkError::InvalidLength)
+                }
+            }
+
+            /// The upper arm's length `L1`.
+            ///
+            /// ```
+            #[doc = concat!("assert_eq!(ik::", stringify!($Arm), "::new(1.4, 1.3)?.upper_arm(), 1.4);")]
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn upper_arm(&self) -> $t {
+                self.l1
+            }
+
+            /// The forearm's length `L2`.
+            ///
+            /// ```
+            #[doc = concat!("assert_eq!(ik::", stringify!($Arm), "::new(1.4, 1.3)?.forearm(), 1.3);")]
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn forearm(&self) -> $t {
+                self.l2
+            }
+
+            /// The reachable distances from the shoulder, `(|L1 − L2|, L1 + L2)`.
+            ///
+            /// ```
+            #[doc = concat!("let (min, max) = ik::", stringify!($Arm), "::new(1.0, 3.0)?.reach();")]
+            /// assert_eq!((min, max), (2.0, 4.0));
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn reach(&self) -> ($t, $t) {
+                ((self.l1 - self.l2).abs(), self.l1 + self.l2)
+            }
+
+            /// Solves for the wrist target `pw` with the given swivel angle (radians).
+            ///
+            /// Every target in the reachable shell `|L1 − L2| ≤ |pw| ≤ L1 + L2` is solved, the
+            /// shell's boundary included; targets outside it by at most
+            #[doc = concat!("[`", stringify!($Arm), "::TOLERANCE`]`·(L1 + L2)` are solved as if on the boundary.")]
+            /// Errors: [`IkError::NonFinite`] for NaN or infinite inputs,
+            /// [`IkError::Unreachable`] for targets farther out.
+            ///
+            /// ```
+            #[doc = concat!("use glam::", stringify!($Vec3), " as V;")]
+            #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.4, 1.3)?;")]
+            /// // Straight up with the elbow straight: the zero pose.
+            /// let pose = arm.solve(V::new(0.0, 0.0, 2.7), 0.0)?;
+            /// let (elbow, wrist) = arm.forward(&pose);
+            /// assert!(elbow.abs_diff_eq(V::new(0.0, 0.0, 1.4), 1e-6) && wrist.abs_diff_eq(V::new(0.0, 0.0, 2.7), 1e-6));
+            /// assert!(matches!(arm.solve(V::new(3.0, 0.0, 0.0), 0.0), Err(ik::IkError::Unreachable { .. })));
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn solve(&self, pw: $Vec3, swivel: $t) -> Result<$Pose, IkError> {
+                if !pw.is_finite() || !swivel.is_finite() {
+                    return Err(IkError::NonFinite);
+                }
+                let distance = pw.length();
+                let (min, max) = self.reach();
+                let slack = Self::TOLERANCE * (self.l1 + self.l2);
+                if !distance.is_finite() || distance > max + slack || distance < min - slack {
+                    return Err(IkError::Unreachable { distance: distance as f64, min: min as f64, max: max as f64 });
+                }
+                Ok(self.solve_reachable(pw, swivel))
+            }
+
+            /// Like [`Self::solve`], but a target out of reach is moved along its ray to the
+            /// nearest reachable distance (IKAN's behaviour). Still an error: non-finite
+            /// input, and `pw = 0` when `L1 ≠ L2` (the ray has no direction).
+            ///
+            /// ```
+            #[doc = concat!("use glam::", stringify!($Vec3), " as V;")]
+            #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.4, 1.3)?;")]
+            /// let pose = arm.solve_clamped(V::new(10.0, 0.0, 0.0), 0.0)?;
+            /// let (_, wrist) = arm.forward(&pose);
+            /// assert!(wrist.abs_diff_eq(V::new(2.7, 0.0, 0.0), 1e-5));
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn solve_clamped(&self, pw: $Vec3, swivel: $t) -> Result<$Pose, IkError> {
+                if !pw.is_finite() || !swivel.is_finite() {
+                    return Err(IkError::NonFinite);
+                }
+                let (min, max) = self.reach();
+                let distance = pw.length();
+                if distance == 0.0 && min > 0.0 {
+                    return Err(IkError::Unreachable { distance: 0.0, min: min as f64, max: max as f64 });
+                }
+                let clamped = if distance > max {
+                    pw * (max / distance)
+                } else if distance < min {
+                    pw * (min / distance)
+                } else {
+                    pw
+                };
+                Ok(self.solve_reachable(clamped, swivel))
+            }
+
+            /// The solver proper, for a finite target within the (tolerant) shell.
+            fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
+                let (l1, l2) = (self.l1, self.l2);
+                // A wrist at the shoulder (reachable only when L1 = L2) has no direction: it is
+                // solved as the limit of targets approaching along +Z.
+                let tiny = $zero_wrist * (l1 + l2);
+                let pw = if pw.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { pw };
+                let reference = swivel_reference(pw);
+                let delta = (l1 - l2) * (l1 + l2);
+                let (d, n) = (pw.length(), pw.normalize());
+                let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, swivel, reference.x, reference.y, reference.z);
+                $Pose { shoulder: canonical(qs.into()), elbow: canonical(qe.into()) }
+            }
+
+            /// The swivel angle (radians, in `(−π, π]`) at which the elbow sits at
+            /// `elbow_pos` for a wrist at `wrist_pos`: the inverse of the swivel parameter of
+            #[doc = concat!("[`", stringify!($Arm), "::solve`].")]
+            /// The angle is measured about the shoulder→wrist direction from the swivel
+            /// reference (`+Z`, or `+Y` for wrists on the Z axis); 0 when the elbow lies on
+            /// that axis.
+            ///
+            /// ```
+            #[doc = concat!("use glam::", stringify!($Vec3), " as V;")]
+            #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.4, 1.3)?;")]
+            /// let target = V::new(1.1, 1.1, 1.1);
+            /// let (elbow, wrist) = arm.forward(&arm.solve(target, 1.25)?);
+            /// assert!((arm.swivel_of(elbow, wrist) - 1.25).abs() < 1e-4);
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn swivel_of(&self, elbow_pos: $Vec3, wrist_pos: $Vec3) -> $t {
+                let tiny = $zero_wrist * (self.l1 + self.l2);
+                let wrist = if wrist_pos.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { wrist_pos };
+                let axis = wrist.normalize();
+                let reference = swivel_reference(wrist);
+                let zero = reference.reject_from_normalized(axis).normalize_or_zero();
+                let towards = elbow_pos.reject_from_normalized(axis);
+                towards.dot(axis.cross(zero)).atan2(towards.dot(zero))
+            }
+
+            /// The elbow and wrist positions of a pose (the definition of the conventions):
+            /// `elbow = shoulder * (L1·Z)`, `wrist = elbow + (shoulder * elbow) * (L2·Z)`.
+            ///
+            /// ```
+            #[doc = concat!("use glam::{", stringify!($Quat), " as Q, ", stringify!($Vec3), " as V};")]
+            #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.0, 2.0)?;")]
+            #[doc = concat!("let pose = ik::", stringify!($Pose), " { shoulder: Q::IDENTITY, elbow: Q::from_rotation_x(std::f64::consts::FRAC_PI_2 as _) };")]
+            /// let (elbow, wrist) = arm.forward(&pose);
+            /// assert!(elbow.abs_diff_eq(V::Z, 1e-6) && wrist.abs_diff_eq(V::new(0.0, -2.0, 1.0), 1e-6));
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn forward(&self, pose: &$Pose) -> ($Vec3, $Vec3) {
+                let elbow = pose.shoulder * ($Vec3::Z * self.l1);
+                let wrist = elbow + (pose.shoulder * pose.elbow) * ($Vec3::Z * self.l2);
+                (elbow, wrist)
+            }
+
+            /// Full 7-DOF: places the wrist at `hand_pos` with the given swivel and adds the
+            /// wrist rotation that gives the hand the world orientation `hand_rot`, so that
+            /// `shoulder * elbow * wrist == hand_rot` (up to sign). See
+            #[doc = concat!("[`", stringify!($Pose7), "`] for the hand frame.")]
+            ///
+            /// ```
+            #[doc = concat!("use glam::{", stringify!($Quat), " as Q, ", stringify!($Vec3), " as V};")]
+            #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.4, 1.3)?;")]
+            /// let hand = Q::from_rotation_z(1.0) * Q::from_rotation_x(0.5);
+            /// let pose = arm.solve_hand(V::new(-0.4, 1.2, 0.9), hand, 0.3)?;
+            /// let total = pose.shoulder * pose.elbow * pose.wrist;
+            /// assert!(total.abs_diff_eq(hand, 1e-5) || total.abs_diff_eq(-hand, 1e-5));
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn solve_hand(&self, hand_pos: $Vec3, hand_rot: $Quat, swivel: $t) -> Result<$Pose7, IkError> {
+                if !hand_rot.is_finite() {
+                    return Err(IkError::NonFinite);
+                }
+                let length = hand_rot.length();
+                if length == 0.0 {
+                    return Err(IkError::NonFinite);
+                }
+                let arm = self.solve(hand_pos, swivel)?;
+                let wrist = (arm.shoulder * arm.elbow).conjugate() * (hand_rot / length);
+                Ok($Pose7 { shoulder: arm.shoulder, elbow: arm.elbow, wrist: canonical(wrist) })
+            }
+        }
+
+        /// The swivel reference point: `+Z`, or `+Y` when the wrist is on the Z axis (where
+        /// the reference plane through the shoulder, the wrist and `+Z` collapses). `+Y` is
+        /// the limit of the `+Z` reference for wrists approaching the axis from `−Y`.
+        fn swivel_reference(pw: $Vec3) -> $Vec3 {
+            if pw.x.abs().max(pw.y.abs()) <= $axis * pw.length() {
+                $Vec3::Y
+            } else {
+                $Vec3::Z
+            }
+        }
+
+        /// The paper's Table 1 as one call: solves wrist target `pw`, swivel angle `swivel`
+        #[doc = concat!("for an arm `l1`, `l2` (`", stringify!($Arm), "::new(l1, l2)?.solve(pw, swivel)`).")]
+        ///
+        /// ```
+        #[doc = concat!("let pose = ik::", stringify!($solve), "(glam::", stringify!($Vec3), "::new(1.1, 1.1, 1.1), std::f64::consts::PI as _, 1.4, 1.3)?;")]
+        /// assert!(pose.elbow.w >= 0.0);
+        /// # Ok::<(), ik::IkError>(())
+        /// ```
+        pub fn $solve(pw: $Vec3, swivel: $t, l1: $t, l2: $t) -> Result<$Pose, IkError> {
+            $Arm::new(l1, l2)?.solve(pw, swivel)
+        }
+    };
+}
+
+mod single {
+    use super::*;
+    arm_solver!(Arm, ArmPose, ArmPose7, solve, f32, Vec3, Quat, tolerance: 16.0 * f32::EPSILON, zero_wrist: 1e-7, axis: 1e-12);
+}
+
+mod double {
+    use super::*;
+    arm_solver!(DArm, DArmPose, DArmPose7, solve_f64, f64, DVec3, DQuat, tolerance: 16.0 * f64::EPSILON, zero_wrist: 1e-13, axis: 1e-30);
+}
+
+pub use double::{solve_f64, DArm, DArmPose, DArmPose7};
+pub use single::{solve, Arm, ArmPose, ArmPose7};
