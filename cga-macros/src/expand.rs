@@ -74,7 +74,8 @@ pub fn up(coordinates: &[Polynomial], atoms: &Atoms) -> Multivector {
     blade::from_null_basis(null)
 }
 
-const FUNCTIONS: &str = "dual, reverse, grade, scalar, up, down, sqrt, abs, signum, sin, cos, max, min, norm, inverse";
+const FUNCTIONS: &str =
+    "dual, reverse, grade, scalar, up, down, cut, sqrt, abs, signum, sin, cos, max, min, norm, inverse";
 
 /// Evaluates a parsed block.
 pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
@@ -330,9 +331,8 @@ impl Expander {
             "grade" | "max" | "min" => 2,
             "up" if arguments.len() == 1 => 1,
             "up" => 3,
-            "dual" | "reverse" | "scalar" | "down" | "sqrt" | "abs" | "signum" | "sin" | "cos" | "norm" | "inverse" => {
-                1
-            }
+            "dual" | "reverse" | "scalar" | "down" | "cut" | "sqrt" | "abs" | "signum" | "sin" | "cos" | "norm"
+            | "inverse" => 1,
             _ => {
                 self.errors.spanned(name, format!("unknown cga! function `{function}`; the functions are {FUNCTIONS}"));
                 return None;
@@ -375,6 +375,7 @@ impl Expander {
                 up(&coordinates, &self.atoms)
             }
             "down" => self.down(&x, argument)?,
+            "cut" => self.named_coefficients(&x),
             "sqrt" => {
                 let s = self.scalar_argument(&x, "`sqrt`", argument)?;
                 Multivector::scalar(self.sqrt(s, argument)?)
@@ -413,6 +414,9 @@ impl Expander {
                 })
             }
             "norm" => {
+                // Squared from named coefficients: the expanded sum of squares of, say, a
+                // wedge's 2×2 determinants cancels catastrophically when the wedge is small.
+                let x = self.named_coefficients(&x);
                 let square = self.product(x.clone(), x.reverse(), Product::Scalar).coefficient(0);
                 let magnitude = self.abs(square);
                 Multivector::scalar(self.sqrt(magnitude, argument)?)
@@ -476,6 +480,12 @@ impl Expander {
             coordinates.push((1u8 << i, self.named(position)));
         }
         Some(Multivector::from_terms(coordinates))
+    }
+
+    /// Every coefficient as a named temporary (see [`Self::named`]).
+    fn named_coefficients(&mut self, x: &Multivector) -> Multivector {
+        let coefficients: Vec<(u8, Polynomial)> = x.terms().map(|(m, p)| (m, p.clone())).collect();
+        Multivector::from_terms(coefficients.into_iter().map(|(m, p)| (m, self.named(p))))
     }
 
     /// A polynomial as a named temporary, unless it already is a single atom or constant.

@@ -49,10 +49,13 @@ pub(crate) fn solve_arm<T: Scalar>(
         // delta: near the shoulder (|w| → 0 with L1 = L2) the centre ½(1 + delta/|w|²)·w
         // would otherwise divide the rounding error of L1² − L2² by |w|².
         let pi_circle: Plane = w + 0.5 * ((w << w) + delta) * einf;
-        let centre: Vector = -(pi_circle << e0) / (pi_circle << pi_circle) * w;
+        // Named (cut): expanded, |centre|² below would cancel terms of size L2² in f32.
+        let centre: Vector = cut(-(pi_circle << e0) / (pi_circle << pi_circle) * w);
         let radius_squared = max(l1 * l1 - (centre << centre), 0.0);
         let towards: Vector = pi_swivel << l_sw;
-        let p_e: Vector = centre + sqrt(radius_squared) / norm(towards) * towards;
+        // cut: the elbow's coordinates become named numbers. Expanded symbolically, the later
+        // products with p_e would cancel terms of size |pw|² against L2² in f32.
+        let p_e: Vector = cut(centre + sqrt(radius_squared) / norm(towards) * towards);
         let pe = up(p_e);
 
         // ── Step 2: the elbow quaternion ───────────────────────────────────────────────
