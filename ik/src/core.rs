@@ -64,8 +64,10 @@ pub(crate) fn solve_arm<T: Scalar>(
         // cos θ4 as in the paper; sin θ4 from the same two directions, so the half angle
         // comes from (1 + cos, sin) or (sin, 1 − cos), whichever is far from 0, instead of
         // the paper's √((1 ± c4)/2), which loses half the digits near a straight arm.
-        let c4 = -scalar(l_se << l_ew) / (l1 * l2);
-        let s4 = norm(p_e ^ w) / (l1 * l2);
+        // Named (cut), so the squares below are squares of numbers: expanded, (1 + c4)² would
+        // cancel terms of size 1 and could even come out negative.
+        let c4 = cut(-scalar(l_se << l_ew) / (l1 * l2));
+        let s4 = cut(norm(p_e ^ w) / (l1 * l2));
         let h4 = signum(c4);
         let a4 = 0.5 * (1.0 + h4) * (1.0 + c4) + 0.5 * (1.0 - h4) * s4;
         let b4 = 0.5 * (1.0 + h4) * s4 + 0.5 * (1.0 - h4) * (1.0 - c4);
@@ -88,8 +90,8 @@ pub(crate) fn solve_arm<T: Scalar>(
         // y normals, so no _sign = 0/0 arises when the wrist lies on pi_yz2.
         let pi_yz2: Plane = q12 * e1 * reverse(q12);
         let pi_xz2: Plane = q12 * e2 * reverse(q12);
-        let c3 = -scalar(pi_yz2 << pi_swivel) / norm(pi_swivel);
-        let s3 = -scalar(pi_xz2 << pi_swivel) / norm(pi_swivel);
+        let c3 = cut(-scalar(pi_yz2 << pi_swivel) / norm(pi_swivel));
+        let s3 = cut(-scalar(pi_xz2 << pi_swivel) / norm(pi_swivel));
         let h3 = signum(c3);
         let a3 = 0.5 * (1.0 + h3) * (1.0 + c3) + 0.5 * (1.0 - h3) * s3;
         let b3 = 0.5 * (1.0 + h3) * s3 + 0.5 * (1.0 - h3) * (1.0 - c3);

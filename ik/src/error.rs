@@ -8,7 +8,9 @@ use core::fmt;
 /// use glam::Vec3;
 /// let arm = ik::Arm::new(1.4, 1.3).unwrap();
 /// let error = arm.solve(Vec3::new(0.0, 0.0, 5.0), 0.0).unwrap_err();
-/// assert_eq!(error, ik::IkError::Unreachable { distance: 5.0, min: 0.10000002384185791, max: 2.700000047683716 });
+/// let ik::IkError::Unreachable { distance, min, max } = error else { panic!("{error}") };
+/// assert!((distance - 5.0).abs() < 1e-5 && (min - 0.1).abs() < 1e-6 && (max - 2.7).abs() < 1e-6);
+/// assert!(error.to_string().contains("out of reach"));
 /// assert_eq!(arm.solve(Vec3::NAN, 0.0), Err(ik::IkError::NonFinite));
 /// assert_eq!(ik::Arm::new(-1.0, 1.0).unwrap_err(), ik::IkError::InvalidLength);
 /// ```
@@ -27,8 +29,13 @@ pub enum IkError {
     },
     /// A target coordinate, swivel angle or hand rotation is NaN or infinite.
     NonFinite,
-    /// An arm length is not finite and positive.
+    /// An arm length is not finite and positive (or the two lengths add up to infinity).
     InvalidLength,
+    /// The hand rotation given to `solve_hand` is the zero quaternion.
+    InvalidRotation,
+    /// One segment is shorter than the arm's rounding error: below `MIN_RATIO` of `L1 + L2`
+    /// (1e-4 for `Arm`, 1e-10 for `DArm`), where no elbow position can be computed.
+    DegenerateArm,
 }
 
 impl fmt::Display for IkError {
@@ -40,6 +47,10 @@ impl fmt::Display for IkError {
             ),
             IkError::NonFinite => write!(f, "an input of the solver is NaN or infinite"),
             IkError::InvalidLength => write!(f, "arm lengths must be finite and positive"),
+            IkError::InvalidRotation => write!(f, "the hand rotation is the zero quaternion"),
+            IkError::DegenerateArm => {
+                write!(f, "one arm segment is too short relative to the other for the solver's precision")
+            }
         }
     }
 }

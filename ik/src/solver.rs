@@ -8,7 +8,7 @@ use crate::IkError;
 macro_rules! arm_solver {
     (
         $Arm:ident, $Pose:ident, $Pose7:ident, $solve:ident, $t:ident, $Vec3:ident, $Quat:ident,
-        tolerance: $tolerance:expr, zero_wrist: $zero_wrist:expr, axis: $axis:expr
+        tolerance: $tolerance:expr, zero_wrist: $zero_wrist:expr, axis: $axis:expr, min_ratio: $min_ratio:expr
     ) => {
         /// An arm: the upper arm `L1` from the shoulder (at the origin) to the elbow, and the
         /// forearm `L2` from the elbow to the wrist.
@@ -84,7 +84,12 @@ macro_rules! arm_solver {
             /// shell by at most this much are solved as if on its boundary.
             pub const TOLERANCE: $t = $tolerance;
 
-            /// An arm with upper arm `l1` and forearm `l2`; both must be finite and positive.
+            /// The shortest segment the solver accepts, relative to `L1 + L2`.
+            pub const MIN_RATIO: $t = $min_ratio;
+
+            /// An arm with upper arm `l1` and forearm `l2`; both must be finite and positive
+            /// ([`IkError::InvalidLength`]), and neither shorter than
+            #[doc = concat!("[`", stringify!($Arm), "::MIN_RATIO`] of their sum ([`IkError::DegenerateArm`]).")]
             ///
             /// ```
             #[doc = concat!("assert!(ik::", stringify!($Arm), "::new(1.4, 1.3).is_ok());")]
@@ -93,10 +98,12 @@ macro_rules! arm_solver {
             /// ```
             pub fn new(l1: $t, l2: $t) -> Result<Self, IkError> {
                 let valid = |l: $t| l.is_finite() && l > 0.0;
-                if valid(l1) && valid(l2) {
-                    Ok($Arm { l1, l2 })
-                } else {
+                if !(valid(l1) && valid(l2) && (l1 + l2).is_finite()) {
                     Err(IkError::InvalidLength)
+                } else if l1.min(l2) < Self::MIN_RATIO * (l1 + l2) {
+                    Err(IkError::DegenerateArm)
+                } else {
+                    Ok($Arm { l1, l2 })
                 }
             }
 
@@ -153,7 +160,7 @@ macro_rules! arm_solver {
                 if !pw.is_finite() || !swivel.is_finite() {
                     return Err(IkError::NonFinite);
                 }
-                let distance = pw.length();
+                let distance = self.distance(pw);
                 let (min, max) = self.reach();
                 let slack = Self::TOLERANCE * (self.l1 + self.l2);
                 if !distance.is_finite() || distance > max + slack || distance < min - slack {
@@ -179,7 +186,7 @@ macro_rules! arm_solver {
                     return Err(IkError::NonFinite);
                 }
                 let (min, max) = self.reach();
-                let distance = pw.length();
+                let distance = self.distance(pw);
                 if distance == 0.0 && min > 0.0 {
                     return Err(IkError::Unreachable { distance: 0.0, min: min as f64, max: max as f64 });
                 }
@@ -193,12 +200,21 @@ macro_rules! arm_solver {
                 Ok(self.solve_reachable(clamped, swivel))
             }
 
+            /// `|pw|`, computed in units of the arm so that it cannot overflow.
+            fn distance(&self, pw: $Vec3) -> $t {
+                let scale = self.l1 + self.l2;
+                (pw / scale).length() * scale
+            }
+
             /// The solver proper, for a finite target within the (tolerant) shell.
             fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
-                let (l1, l2) = (self.l1, self.l2);
+                // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
+                // square of the expansion far from overflow and underflow, whatever the units.
+                let scale = self.l1 + self.l2;
+                let (l1, l2, pw) = (self.l1 / scale, self.l2 / scale, pw / scale);
                 // A wrist at the shoulder (reachable only when L1 = L2) has no direction: it is
                 // solved as the limit of targets approaching along +Z.
-                let tiny = $zero_wrist * (l1 + l2);
+                let tiny = $zero_wrist;
                 let pw = if pw.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { pw };
                 let reference = swivel_reference(pw);
                 let delta = (l1 - l2) * (l1 + l2);
@@ -223,7 +239,9 @@ macro_rules! arm_solver {
             /// # Ok::<(), ik::IkError>(())
             /// ```
             pub fn swivel_of(&self, elbow_pos: $Vec3, wrist_pos: $Vec3) -> $t {
-                let tiny = $zero_wrist * (self.l1 + self.l2);
+                let scale = self.l1 + self.l2;
+                let (elbow_pos, wrist_pos) = (elbow_pos / scale, wrist_pos / scale);
+                let tiny = $zero_wrist;
                 let wrist = if wrist_pos.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { wrist_pos };
                 let axis = wrist.normalize();
                 let reference = swivel_reference(wrist);
@@ -251,7 +269,8 @@ macro_rules! arm_solver {
 
             /// Full 7-DOF: places the wrist at `hand_pos` with the given swivel and adds the
             /// wrist rotation that gives the hand the world orientation `hand_rot`, so that
-            /// `shoulder * elbow * wrist == hand_rot` (up to sign). See
+            /// `shoulder * elbow * wrist == hand_rot` (up to sign; `hand_rot` need not be unit
+            /// length, but must not be zero: [`IkError::InvalidRotation`]). See
             #[doc = concat!("[`", stringify!($Pose7), "`] for the hand frame.")]
             ///
             /// ```
@@ -267,12 +286,14 @@ macro_rules! arm_solver {
                 if !hand_rot.is_finite() {
                     return Err(IkError::NonFinite);
                 }
-                let length = hand_rot.length();
-                if length == 0.0 {
-                    return Err(IkError::NonFinite);
+                // Normalised after scaling by the largest component, so huge ones cannot overflow.
+                let largest = hand_rot.to_array().iter().fold(0.0 as $t, |m, c| m.max(c.abs()));
+                if largest == 0.0 {
+                    return Err(IkError::InvalidRotation);
                 }
+                let hand_rot = (hand_rot / largest).normalize();
                 let arm = self.solve(hand_pos, swivel)?;
-                let wrist = (arm.shoulder * arm.elbow).conjugate() * (hand_rot / length);
+                let wrist = (arm.shoulder * arm.elbow).conjugate() * hand_rot;
                 Ok($Pose7 { shoulder: arm.shoulder, elbow: arm.elbow, wrist: canonical(wrist) })
             }
         }
@@ -304,12 +325,12 @@ macro_rules! arm_solver {
 
 mod single {
     use super::*;
-    arm_solver!(Arm, ArmPose, ArmPose7, solve, f32, Vec3, Quat, tolerance: 16.0 * f32::EPSILON, zero_wrist: 1e-7, axis: 1e-12);
+    arm_solver!(Arm, ArmPose, ArmPose7, solve, f32, Vec3, Quat, tolerance: 16.0 * f32::EPSILON, zero_wrist: 1e-7, axis: 1e-12, min_ratio: 1e-4);
 }
 
 mod double {
     use super::*;
-    arm_solver!(DArm, DArmPose, DArmPose7, solve_f64, f64, DVec3, DQuat, tolerance: 16.0 * f64::EPSILON, zero_wrist: 1e-13, axis: 1e-30);
+    arm_solver!(DArm, DArmPose, DArmPose7, solve_f64, f64, DVec3, DQuat, tolerance: 16.0 * f64::EPSILON, zero_wrist: 1e-13, axis: 1e-30, min_ratio: 1e-10);
 }
 
 pub use double::{solve_f64, DArm, DArmPose, DArmPose7};
