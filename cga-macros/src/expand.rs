@@ -315,9 +315,7 @@ impl Expander {
                 let Some((monomial, scale)) = cut.as_single_term() else {
                     return Some(value.scale(&cut, &self.atoms));
                 };
-                let Some(inverse) = scale.recip() else {
-                    return None;
-                };
+                let inverse = scale.recip()?;
                 let atom = monomial.first().map_or(0, |&(a, _)| a);
                 Polynomial::term(vec![(atom, -1)], inverse)
             }

@@ -33,7 +33,9 @@ pub(crate) fn solve_arm<T: Scalar>(
         let w: Vector = d * n;
         let pw = up(w);
         let s1: Sphere = pw - 0.5 * l2 * l2 * einf;          // about the wrist, radius L2
-        let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;    // about the shoulder, radius L1
+        // About the shoulder, radius L1, with L1² written as L2² + delta: then L2² cancels
+        // exactly in the circle's plane below, which keeps delta's factored precision.
+        let s2: OriginSphere = e0 - 0.5 * (l2 * l2 + delta) * einf;
         let c_e: Circle = s1 ^ s2;                           // the elbow circle
         let l_sw: Line = dual(e0 ^ up(n) ^ einf);            // shoulder → wrist, unit
         let pe2 = up(rx, ry, rz);                            // swivel reference point (+Z)
@@ -45,10 +47,7 @@ pub(crate) fn solve_arm<T: Scalar>(
         // circle's centre plus its radius along the swivel direction: the centre is where the
         // circle's plane (s1 − s2, the radical plane) meets l_sw, the direction is the
         // swivel plane's normal turned about l_sw, and the squared radius is clamped at 0.
-        // s1 − s2 = w + ½(|w|² + L1² − L2²) einf, written with L1² − L2² as the factored
-        // delta: near the shoulder (|w| → 0 with L1 = L2) the centre ½(1 + delta/|w|²)·w
-        // would otherwise divide the rounding error of L1² − L2² by |w|².
-        let pi_circle: Plane = w + 0.5 * ((w << w) + delta) * einf;
+        let pi_circle: Plane = einf << c_e;                  // = s1 − s2, the circle's plane
         // Named (cut): expanded, |centre|² below would cancel terms of size L2² in f32.
         let centre: Vector = cut(-(pi_circle << e0) / (pi_circle << pi_circle) * w);
         let radius_squared = max(l1 * l1 - (centre << centre), 0.0);

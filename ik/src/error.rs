@@ -18,7 +18,7 @@ use core::fmt;
 pub enum IkError {
     /// The wrist target lies outside the reachable shell `|L1 − L2| ≤ |pw| ≤ L1 + L2`, by more
     /// than the boundary tolerance (see [`crate::Arm::solve`]). Distances are in the arm's
-    /// units, widened to `f64`.
+    /// units, widened to `f64` (from `f32` by their shortest decimal form).
     Unreachable {
         /// `|pw|`, the target's distance from the shoulder.
         distance: f64,

@@ -164,7 +164,7 @@ macro_rules! arm_solver {
                 let (min, max) = self.reach();
                 let slack = Self::TOLERANCE * (self.l1 + self.l2);
                 if !distance.is_finite() || distance > max + slack || distance < min - slack {
-                    return Err(IkError::Unreachable { distance: distance as f64, min: min as f64, max: max as f64 });
+                    return Err(IkError::Unreachable { distance: widen(distance), min: widen(min), max: widen(max) });
                 }
                 Ok(self.solve_reachable(pw, swivel))
             }
@@ -188,7 +188,7 @@ macro_rules! arm_solver {
                 let (min, max) = self.reach();
                 let distance = self.distance(pw);
                 if distance == 0.0 && min > 0.0 {
-                    return Err(IkError::Unreachable { distance: 0.0, min: min as f64, max: max as f64 });
+                    return Err(IkError::Unreachable { distance: 0.0, min: widen(min), max: widen(max) });
                 }
                 let clamped = if distance > max {
                     pw * (max / distance)
@@ -296,6 +296,12 @@ macro_rules! arm_solver {
                 let wrist = (arm.shoulder * arm.elbow).conjugate() * hand_rot;
                 Ok($Pose7 { shoulder: arm.shoulder, elbow: arm.elbow, wrist: canonical(wrist) })
             }
+        }
+
+        /// A distance as `f64` for [`IkError`], by its shortest decimal form (so an f32 `0.1`
+        /// reads `0.1`, not `0.10000000149011612`).
+        fn widen(x: $t) -> f64 {
+            x.to_string().parse().unwrap_or(x as f64)
         }
 
         /// The swivel reference point: `+Z`, or `+Y` when the wrist is on the Z axis (where

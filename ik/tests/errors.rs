@@ -122,14 +122,12 @@ proptest! {
     ) {
         let pw = Vec3::new(x, y, z);
         let Ok(arm) = Arm::new(l1, l2) else { return Ok(()) };
-        for result in [arm.solve(pw, swivel), arm.solve_clamped(pw, swivel)] {
-            if let Ok(pose) = result {
-                prop_assert!(pose.shoulder.is_finite() && pose.elbow.is_finite(), "{pose:?}");
-                prop_assert!(pose.shoulder.is_normalized() && pose.elbow.is_normalized());
-                let (elbow, wrist) = arm.forward(&pose);
-                prop_assert!(elbow.is_finite() || !(l1 + l2).is_finite());
-                let _ = arm.swivel_of(elbow, wrist);
-            }
+        for pose in [arm.solve(pw, swivel), arm.solve_clamped(pw, swivel)].into_iter().flatten() {
+            prop_assert!(pose.shoulder.is_finite() && pose.elbow.is_finite(), "{pose:?}");
+            prop_assert!(pose.shoulder.is_normalized() && pose.elbow.is_normalized());
+            let (elbow, wrist) = arm.forward(&pose);
+            prop_assert!(elbow.is_finite() || !(l1 + l2).is_finite());
+            let _ = arm.swivel_of(elbow, wrist);
         }
         if let Ok(pose) = arm.solve_hand(pw, Quat::from_array(q), swivel) {
             prop_assert!(pose.wrist.is_finite() && pose.wrist.is_normalized(), "{pose:?}");

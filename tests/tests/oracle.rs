@@ -245,3 +245,38 @@ mod scalar_functions {
         );
     }
 }
+
+mod added_functions {
+    use super::*;
+
+    #[test]
+    fn max_and_min() {
+        check_unary::<f64>(
+            |s| Multivector::scalar(cga! { max(s, 0.25) }),
+            |s| Multivector::scalar(s.scalar_part().max(0.25)),
+        );
+        check_unary::<f64>(
+            |s| Multivector::scalar(cga! { min(s, 0.25) }),
+            |s| Multivector::scalar(s.scalar_part().min(0.25)),
+        );
+    }
+
+    #[test]
+    fn cut_changes_no_value() {
+        check_unary::<Circle<f64>>(
+            |c| cga! { let c: Circle = c; let m: Multivector = cut(c * c) + c; m },
+            |c| c * c + c,
+        );
+    }
+
+    #[test]
+    fn down_is_the_euclidean_position() {
+        check_unary::<Sphere<f64>>(
+            |s| {
+                let (x, y, z) = (s.e1, s.e2, s.e3);
+                cga! { let w = 2.5 * up(x, y, z); let v: Multivector = down(w); v }
+            },
+            |s| Multivector::vector(s.coefficients[1], s.coefficients[2], s.coefficients[4]),
+        );
+    }
+}
