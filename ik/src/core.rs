@@ -1,6 +1,29 @@
 //! The paper's algorithm as one `cga!` block, generic over the scalar type.
 
-use cga_core::{cga, Rotor, Scalar, Vector};
+use cga_core::{cga, cga_expansion, Expansion, Rotor, Scalar, Vector};
+
+/// Defines the solver function from its `cga!` block and, from the same tokens, a constant
+/// holding the block's expansion — so the counts reported are those of the code that runs.
+macro_rules! with_expansion {
+    (
+        $(#[$function_attribute:meta])*
+        $visibility:vis fn $name:ident<T: Scalar>($($argument:ident: T),* $(,)?) -> $output:ty {
+            cga! { $($block:tt)* }
+        }
+        $(#[$constant_attribute:meta])*
+        pub const $constant:ident;
+    ) => {
+        $(#[$function_attribute])*
+        $visibility fn $name<T: Scalar>($($argument: T),*) -> $output {
+            cga! { $($block)* }
+        }
+
+        $(#[$constant_attribute])*
+        pub const $constant: Expansion = cga_expansion! { $($block)* };
+    };
+}
+
+with_expansion! {
 
 /// The shoulder and elbow rotors and the elbow position for a wrist target at distance `d`
 /// in the unit direction `n`, arm lengths `l1`, `l2` (with `delta = (l1 − l2)(l1 + l2)`,
@@ -98,4 +121,14 @@ pub(crate) fn solve_arm<T: Scalar>(
         let qs: Rotor = q12 * q3;
         (qs, qe, p_e)
     }
+}
+
+/// The generated code of the solver's `cga!` block and what it costs per solve.
+///
+/// ```
+/// let ops = ik::EXPANSION.operations;
+/// assert!(ops.multiplications > 0 && ops.square_roots > 0);
+/// println!("{}", ik::EXPANSION); // the straight-line code, then the counts
+/// ```
+pub const EXPANSION;
 }

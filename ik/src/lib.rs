@@ -38,5 +38,6 @@ mod core;
 mod error;
 mod solver;
 
+pub use crate::core::EXPANSION;
 pub use error::IkError;
 pub use solver::{solve, solve_f64, Arm, ArmPose, ArmPose7, DArm, DArmPose, DArmPose7};
