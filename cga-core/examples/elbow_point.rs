@@ -5,13 +5,12 @@
 //!
 //! Run with `cargo run --release --example elbow_point`.
 
-use cga_core::{cga, cga_expansion, Circle, Expansion, Vector};
+use cga_core::{cga_fn, Circle, Vector};
 use glam::DVec3;
 
-/// The elbow point and the elbow circle for a wrist target, arm lengths and swivel angle.
-fn elbow_point(wrist: DVec3, l1: f64, l2: f64, swivel: f64) -> (Vector<f64>, Circle<f64>) {
-    let (pwx, pwy, pwz) = (wrist.x, wrist.y, wrist.z);
-    cga! {
+cga_fn! {
+    /// The elbow point and the elbow circle for a wrist target, arm lengths and swivel angle.
+    fn elbow_point<T: Scalar>(pwx: T, pwy: T, pwz: T, l1: T, l2: T, swivel: T) -> (Vector<T>, Circle<T>) {
         let pw = up(pwx, pwy, pwz);
         // The spheres about the wrist and about the shoulder (at the origin) meet in a circle.
         let s1: Sphere = pw - 0.5 * l2 * l2 * einf;
@@ -31,25 +30,9 @@ fn elbow_point(wrist: DVec3, l1: f64, l2: f64, swivel: f64) -> (Vector<f64>, Cir
         let elbow: Vector = down(pe);
         (elbow, c_e)
     }
+    /// The same block as data: its generated code and what it costs.
+    const ELBOW_EXPANSION;
 }
-
-/// The same block as data: its generated code and what it costs.
-const ELBOW_EXPANSION: Expansion = cga_expansion! {
-    let pw = up(pwx, pwy, pwz);
-    let s1: Sphere = pw - 0.5 * l2 * l2 * einf;
-    let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;
-    let c_e: Circle = s1 ^ s2;
-    let l_sw: Line = dual(e0 ^ pw ^ einf);
-    let pe2 = up(0.0, 0.0, 1.0);
-    let pi_reference: Plane = dual(pe2 ^ pw ^ e0 ^ einf);
-    let q_swivel: Rotor = cos(0.5 * swivel) + sin(0.5 * swivel) * l_sw / norm(l_sw);
-    let pi_swivel: Plane = q_swivel * pi_reference * reverse(q_swivel);
-    let pp: PointPair = dual(c_e ^ pi_swivel);
-    let einf_pp = einf << pp;
-    let pe = grade((sqrt(scalar(pp << pp)) - pp) * inverse(einf_pp), 1);
-    let elbow: Vector = down(pe);
-    (elbow, c_e)
-};
 
 fn main() {
     let (l1, l2) = (1.4, 1.3);
@@ -59,7 +42,7 @@ fn main() {
         (DVec3::new(1.1, 1.1, 1.1), std::f64::consts::FRAC_PI_2),
         (DVec3::new(0.5, -1.0, 1.5), 1.0),
     ] {
-        let (elbow, circle) = elbow_point(wrist, l1, l2, swivel);
+        let (elbow, circle) = elbow_point(wrist.x, wrist.y, wrist.z, l1, l2, swivel);
         let elbow = DVec3::from(elbow);
         println!("\nwrist {wrist:.4}, swivel {swivel:.4} rad");
         println!("  elbow point         {elbow:.6}");

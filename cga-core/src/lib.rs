@@ -67,6 +67,50 @@ pub use cga_macros::cga_expansion;
 #[doc(hidden)]
 pub use cga_macros::__layouts;
 
+/// Defines a function whose body is a `cga!` block, and a constant holding the same block's
+/// [`Expansion`] — one block, so the counts reported are those of the code that runs.
+///
+/// The function is generic over `T: Scalar`; its arguments are the block's Rust inputs.
+///
+/// ```
+/// use cga_core::{cga_fn, Circle};
+///
+/// cga_fn! {
+///     /// The circle where two spheres meet: one about the origin, one about (x, y, z).
+///     fn meet<T: Scalar>(x: T, y: T, z: T, r1: T, r2: T) -> Circle<T> {
+///         let s1: Sphere = up(x, y, z) - 0.5 * r2 * r2 * einf;
+///         let s2: OriginSphere = e0 - 0.5 * r1 * r1 * einf;
+///         let c: Circle = s1 ^ s2;
+///         c
+///     }
+///     /// What `meet` costs.
+///     const MEET_EXPANSION;
+/// }
+///
+/// let c = meet(1.0f64, 0.0, 0.0, 1.0, 1.0);
+/// assert_eq!(c.e01, -1.0);
+/// assert!(MEET_EXPANSION.operations.multiplications < 20);
+/// ```
+#[macro_export]
+macro_rules! cga_fn {
+    (
+        $(#[$function_attribute:meta])*
+        $visibility:vis fn $name:ident<T: Scalar>($($argument:ident: $argument_type:ty),* $(,)?) -> $output:ty {
+            $($block:tt)*
+        }
+        $(#[$constant_attribute:meta])*
+        $constant_visibility:vis const $constant:ident;
+    ) => {
+        $(#[$function_attribute])*
+        $visibility fn $name<T: $crate::Scalar>($($argument: $argument_type),*) -> $output {
+            $crate::cga! { $($block)* }
+        }
+
+        $(#[$constant_attribute])*
+        $constant_visibility const $constant: $crate::Expansion = $crate::cga_expansion! { $($block)* };
+    };
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

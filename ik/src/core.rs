@@ -1,56 +1,33 @@
 //! The paper's algorithm as one `cga!` block, generic over the scalar type.
 
-use cga_core::{cga, cga_expansion, Expansion, Rotor, Scalar, Vector};
+use cga_core::{cga_fn, Rotor, Vector};
 
-/// Defines the solver function from its `cga!` block and, from the same tokens, a constant
-/// holding the block's expansion — so the counts reported are those of the code that runs.
-macro_rules! with_expansion {
-    (
-        $(#[$function_attribute:meta])*
-        $visibility:vis fn $name:ident<T: Scalar>($($argument:ident: T),* $(,)?) -> $output:ty {
-            cga! { $($block:tt)* }
-        }
-        $(#[$constant_attribute:meta])*
-        pub const $constant:ident;
-    ) => {
-        $(#[$function_attribute])*
-        $visibility fn $name<T: Scalar>($($argument: T),*) -> $output {
-            cga! { $($block)* }
-        }
-
-        $(#[$constant_attribute])*
-        pub const $constant: Expansion = cga_expansion! { $($block)* };
-    };
-}
-
-with_expansion! {
-
-/// The shoulder and elbow rotors and the elbow position for a wrist target at distance `d`
-/// in the unit direction `n`, arm lengths `l1`, `l2` (with `delta = (l1 − l2)(l1 + l2)`,
-/// computed factored by the caller so that it is exactly 0 for equal lengths), a swivel
-/// angle, and the swivel reference point `r` (`+Z`, or the fallback for targets on the Z axis).
-///
-/// The target comes as distance and direction so that the expansion's polynomials in the
-/// direction stay of size 1: in `f32`, |pw|⁸ underflows for targets 1e-5 from the shoulder.
-///
-/// Inputs must be valid: `0 < d`, `|l1 − l2| ≤ d ≤ l1 + l2` up to rounding (the radicands
-/// are clamped), and `n × r ≠ 0`.
-#[inline]
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn solve_arm<T: Scalar>(
-    d: T,
-    nx: T,
-    ny: T,
-    nz: T,
-    l1: T,
-    l2: T,
-    delta: T,
-    swivel: T,
-    rx: T,
-    ry: T,
-    rz: T,
-) -> (Rotor<T>, Rotor<T>, Vector<T>) {
-    cga! {
+cga_fn! {
+    /// The shoulder and elbow rotors and the elbow position for a wrist target at distance `d`
+    /// in the unit direction `n`, arm lengths `l1`, `l2` (with `delta = (l1 − l2)(l1 + l2)`,
+    /// computed factored by the caller so that it is exactly 0 for equal lengths), a swivel
+    /// angle, and the swivel reference point `r` (`+Z`, or the fallback for targets on the Z axis).
+    ///
+    /// The target comes as distance and direction so that the expansion's polynomials in the
+    /// direction stay of size 1: in `f32`, |pw|⁸ underflows for targets 1e-5 from the shoulder.
+    ///
+    /// Inputs must be valid: `0 < d`, `|l1 − l2| ≤ d ≤ l1 + l2` up to rounding (the radicands
+    /// are clamped), and `n × r ≠ 0`.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn solve_arm<T: Scalar>(
+        d: T,
+        nx: T,
+        ny: T,
+        nz: T,
+        l1: T,
+        l2: T,
+        delta: T,
+        swivel: T,
+        rx: T,
+        ry: T,
+        rz: T,
+    ) -> (Rotor<T>, Rotor<T>, Vector<T>) {
         // ── Step 1: the elbow point ─────────────────────────────────────────────────────
         let n: Vector = nx * e1 + ny * e2 + nz * e3;
         let w: Vector = d * n;
@@ -121,14 +98,13 @@ pub(crate) fn solve_arm<T: Scalar>(
         let qs: Rotor = q12 * q3;
         (qs, qe, p_e)
     }
-}
 
-/// The generated code of the solver's `cga!` block and what it costs per solve.
-///
-/// ```
-/// let ops = ik::EXPANSION.operations;
-/// assert!(ops.multiplications > 0 && ops.square_roots > 0);
-/// println!("{}", ik::EXPANSION); // the straight-line code, then the counts
-/// ```
-pub const EXPANSION;
+    /// The generated code of the solver's `cga!` block and what it costs per solve.
+    ///
+    /// ```
+    /// let ops = ik::EXPANSION.operations;
+    /// assert!(ops.multiplications > 0 && ops.square_roots > 0);
+    /// println!("{}", ik::EXPANSION); // the straight-line code, then the counts
+    /// ```
+    pub const EXPANSION;
 }
