@@ -81,10 +81,23 @@ macro_rules! arm_solver {
 
         impl $Arm {
             /// The boundary tolerance, relative to `L1 + L2`: targets outside the reachable
-            /// shell by at most this much are solved as if on its boundary.
+            /// shell by at most this much are solved as if on its boundary (16 machine epsilons).
+            ///
+            /// ```
+            #[doc = concat!("use ik::", stringify!($Arm), " as A;")]
+            #[doc = concat!("let arm = A::new(1.0, 1.0)?;")]
+            #[doc = concat!("let just_outside = glam::", stringify!($Vec3), "::X * (2.0 + A::TOLERANCE);")]
+            /// assert!(arm.solve(just_outside, 0.0).is_ok());
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
             pub const TOLERANCE: $t = $tolerance;
 
             /// The shortest segment the solver accepts, relative to `L1 + L2`.
+            ///
+            /// ```
+            #[doc = concat!("use ik::", stringify!($Arm), " as A;")]
+            /// assert_eq!(A::new(1.0, A::MIN_RATIO / 2.0), Err(ik::IkError::DegenerateArm));
+            /// ```
             pub const MIN_RATIO: $t = $min_ratio;
 
             /// An arm with upper arm `l1` and forearm `l2`; both must be finite and positive
