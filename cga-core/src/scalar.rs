@@ -79,3 +79,53 @@ macro_rules! float_scalar {
 
 float_scalar!(f32);
 float_scalar!(f64);
+
+/// Eight `f32` lanes: a `cga!` block over `f32x8` solves eight inputs per call (with the
+/// `wide` feature).
+///
+/// ```
+/// # #[cfg(feature = "wide")] {
+/// use cga_core::{cga, Scalar};
+/// use wide::f32x8;
+/// let x = f32x8::from([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]);
+/// let squared: f32x8 = cga! { let p = up(x, x, x); -2.0 * (p << e0) };
+/// assert_eq!(squared.to_array()[1], 12.0);
+/// # }
+/// ```
+#[cfg(feature = "wide")]
+impl Scalar for wide::f32x8 {
+    #[inline(always)]
+    fn from_f64(value: f64) -> Self {
+        wide::f32x8::splat(value as f32)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        wide::f32x8::sqrt(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        wide::f32x8::abs(self)
+    }
+    #[inline(always)]
+    fn signum(self) -> Self {
+        // ±1 with the sign bit of each lane, so −0 gives −1 as `f32::signum` does.
+        let sign_bit = self & wide::f32x8::splat(-0.0);
+        wide::f32x8::ONE | sign_bit
+    }
+    #[inline(always)]
+    fn sin(self) -> Self {
+        self.sin_cos().0
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        self.sin_cos().1
+    }
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        wide::f32x8::max(self, other)
+    }
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        wide::f32x8::min(self, other)
+    }
+}

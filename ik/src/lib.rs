@@ -34,10 +34,12 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod batch;
 mod core;
 mod error;
 mod solver;
 
 pub use crate::core::EXPANSION;
+pub use batch::BatchError;
 pub use error::IkError;
 pub use solver::{solve, solve_f64, Arm, ArmPose, ArmPose7, DArm, DArmPose, DArmPose7};

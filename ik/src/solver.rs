@@ -5,6 +5,17 @@ use glam::{DQuat, DVec3, Quat, Vec3};
 use crate::core::solve_arm;
 use crate::IkError;
 
+/// What the `cga!` kernel takes: the target in units of `L1 + L2` as distance and direction.
+pub(crate) struct KernelInputs<T, V> {
+    pub d: T,
+    pub n: V,
+    pub l1: T,
+    pub l2: T,
+    pub delta: T,
+    pub swivel: T,
+    pub reference: V,
+}
+
 macro_rules! arm_solver {
     (
         $Arm:ident, $Pose:ident, $Pose7:ident, $solve:ident, $t:ident, $Vec3:ident, $Quat:ident,
@@ -70,7 +81,7 @@ macro_rules! arm_solver {
         }
 
         /// A unit quaternion with `w ≥ 0` (the same rotation).
-        fn canonical(q: $Quat) -> $Quat {
+        pub(crate) fn canonical(q: $Quat) -> $Quat {
             let q = q.normalize();
             if q.w < 0.0 {
                 -q
@@ -170,15 +181,7 @@ macro_rules! arm_solver {
             /// # Ok::<(), ik::IkError>(())
             /// ```
             pub fn solve(&self, pw: $Vec3, swivel: $t) -> Result<$Pose, IkError> {
-                if !pw.is_finite() || !swivel.is_finite() {
-                    return Err(IkError::NonFinite);
-                }
-                let distance = self.distance(pw);
-                let (min, max) = self.reach();
-                let slack = Self::TOLERANCE * (self.l1 + self.l2);
-                if !distance.is_finite() || distance > max + slack || distance < min - slack {
-                    return Err(IkError::Unreachable { distance: widen(distance), min: widen(min), max: widen(max) });
-                }
+                self.check(pw, swivel)?;
                 Ok(self.solve_reachable(pw, swivel))
             }
 
@@ -221,6 +224,13 @@ macro_rules! arm_solver {
 
             /// The solver proper, for a finite target within the (tolerant) shell.
             fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
+                let k = self.kernel_inputs(pw, swivel);
+                let (qs, qe, _elbow) = solve_arm(k.d, k.n.x, k.n.y, k.n.z, k.l1, k.l2, k.delta, k.swivel, k.reference.x, k.reference.y, k.reference.z);
+                $Pose { shoulder: canonical(qs.into()), elbow: canonical(qe.into()) }
+            }
+
+            /// The inputs of the `cga!` kernel for a finite target within the shell.
+            pub(crate) fn kernel_inputs(&self, pw: $Vec3, swivel: $t) -> KernelInputs<$t, $Vec3> {
                 // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
                 // square of the expansion far from overflow and underflow, whatever the units.
                 let scale = self.l1 + self.l2;
@@ -229,11 +239,29 @@ macro_rules! arm_solver {
                 // solved as the limit of targets approaching along +Z.
                 let tiny = $zero_wrist;
                 let pw = if pw.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { pw };
-                let reference = swivel_reference(pw);
-                let delta = (l1 - l2) * (l1 + l2);
-                let (d, n) = (pw.length(), pw.normalize());
-                let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, swivel, reference.x, reference.y, reference.z);
-                $Pose { shoulder: canonical(qs.into()), elbow: canonical(qe.into()) }
+                KernelInputs {
+                    d: pw.length(),
+                    n: pw.normalize(),
+                    l1,
+                    l2,
+                    delta: (l1 - l2) * (l1 + l2),
+                    swivel,
+                    reference: swivel_reference(pw),
+                }
+            }
+
+            /// Checks a target as [`Self::solve`] does: finite and within the (tolerant) shell.
+            pub(crate) fn check(&self, pw: $Vec3, swivel: $t) -> Result<(), IkError> {
+                if !pw.is_finite() || !swivel.is_finite() {
+                    return Err(IkError::NonFinite);
+                }
+                let distance = self.distance(pw);
+                let (min, max) = self.reach();
+                let slack = Self::TOLERANCE * (self.l1 + self.l2);
+                if !distance.is_finite() || distance > max + slack || distance < min - slack {
+                    return Err(IkError::Unreachable { distance: widen(distance), min: widen(min), max: widen(max) });
+                }
+                Ok(())
             }
 
             /// The swivel angle (radians, in `(−π, π]`) at which the elbow sits at
@@ -342,7 +370,7 @@ macro_rules! arm_solver {
     };
 }
 
-mod single {
+pub(crate) mod single {
     use super::*;
     arm_solver!(Arm, ArmPose, ArmPose7, solve, f32, Vec3, Quat, tolerance: 16.0 * f32::EPSILON, zero_wrist: 1e-7, axis: 1e-12, min_ratio: 1e-4);
 }
