@@ -43,7 +43,8 @@ proptest! {
 #[test]
 fn degenerate_targets_in_a_batch() {
     let arm = Arm::new(1.4, 1.3).unwrap();
-    let targets = [Vec3::Z * 2.0, Vec3::NEG_Z * 2.7, Vec3::X * 0.1, Vec3::new(0.0, 1e-7, 2.0), Vec3::new(0.3, 0.2, 1.0)];
+    let targets =
+        [Vec3::Z * 2.0, Vec3::NEG_Z * 2.7, Vec3::X * 0.1, Vec3::new(0.0, 1e-7, 2.0), Vec3::new(0.3, 0.2, 1.0)];
     let swivels = [0.0, 1.0, -2.0, 3.0, 0.5];
     let mut poses = [ArmPose { shoulder: Quat::IDENTITY, elbow: Quat::IDENTITY }; 5];
     arm.solve_many(&targets, &swivels, &mut poses).unwrap();

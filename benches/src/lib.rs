@@ -1,0 +1,70 @@
+//! The solvers the benchmarks compare with `ik` (all with `ik`'s conventions, all checked by
+//! `tests/agree.rs` to give the same poses), and the benchmarks' fixed inputs.
+//!
+//! - [`conventional`]: the IKAN way — law of cosines, the elbow circle's frame, the shoulder
+//!   as a rotation matrix, joint angles with `acos`/`atan2`, then matrix → quaternion.
+//! - [`glam_by_hand`]: the same geometry as careful vector algebra with glam.
+//! - [`dense_ga`]: the `ik` block's algorithm on the dense run-time [`cga_core::Multivector`].
+#![forbid(unsafe_code)]
+
+pub mod conventional;
+pub mod dense_ga;
+pub mod glam_by_hand;
+
+use glam::{DVec3, Vec3};
+
+/// The benchmark's arm: the paper's upper arm and forearm.
+pub const L1: f64 = 1.4;
+/// The forearm.
+pub const L2: f64 = 1.3;
+/// How many targets one benchmark iteration solves.
+pub const TARGETS: usize = 1024;
+
+/// SplitMix64: a fixed, seeded stream of inputs (the same on every machine and run).
+struct SplitMix64(u64);
+
+impl SplitMix64 {
+    fn next_f64(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        (z ^ (z >> 31)) as f64 / u64::MAX as f64
+    }
+}
+
+/// [`TARGETS`] reachable wrist targets (uniform in the shell's volume) and swivel angles.
+///
+/// ```
+/// let (targets, swivels) = benches::inputs_f64();
+/// assert_eq!(targets.len(), benches::TARGETS);
+/// assert!(targets.iter().all(|t| t.length() >= 0.1 && t.length() <= 2.7));
+/// assert!(swivels.iter().all(|s| s.abs() <= std::f64::consts::PI));
+/// ```
+pub fn inputs_f64() -> (Vec<DVec3>, Vec<f64>) {
+    let mut random = SplitMix64(2006);
+    let (min, max) = ((L1 - L2).abs(), L1 + L2);
+    let mut targets = Vec::with_capacity(TARGETS);
+    let mut swivels = Vec::with_capacity(TARGETS);
+    while targets.len() < TARGETS {
+        let direction = DVec3::new(random.next_f64(), random.next_f64(), random.next_f64()) * 2.0 - 1.0;
+        let (radius_cubed, swivel) = (random.next_f64(), random.next_f64());
+        if direction.length_squared() > 1.0 || direction.length_squared() < 1e-6 {
+            continue;
+        }
+        let distance = (min.powi(3) + radius_cubed * (max.powi(3) - min.powi(3))).cbrt();
+        targets.push(direction.normalize() * distance);
+        swivels.push((swivel * 2.0 - 1.0) * std::f64::consts::PI);
+    }
+    (targets, swivels)
+}
+
+/// The same inputs in f32.
+///
+/// ```
+/// assert_eq!(benches::inputs_f32().0.len(), benches::TARGETS);
+/// ```
+pub fn inputs_f32() -> (Vec<Vec3>, Vec<f32>) {
+    let (targets, swivels) = inputs_f64();
+    (targets.iter().map(|t| t.as_vec3()).collect(), swivels.iter().map(|&s| s as f32).collect())
+}
