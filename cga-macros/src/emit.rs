@@ -74,6 +74,9 @@ struct Graph {
     index: HashMap<Node, NodeId>,
     atom_nodes: HashMap<AtomId, NodeId>,
     reciprocal_nodes: HashMap<AtomId, NodeId>,
+    /// Every factored polynomial, by its sorted terms: the same sum is one node however
+    /// (and from wherever) it is reached.
+    factored_cache: HashMap<Vec<Term>, NodeId>,
 }
 
 impl Graph {
@@ -222,6 +225,17 @@ impl Graph {
     /// Horner-like factoring: pull out a shared coefficient and monomial, then split on the
     /// variable that occurs in the most terms.
     fn factored(&mut self, atoms: &Atoms, mut terms: Vec<Term>) -> NodeId {
+        terms.sort_by(|a, b| a.0.cmp(&b.0));
+        if let Some(&id) = self.factored_cache.get(&terms) {
+            return id;
+        }
+        let key = terms.clone();
+        let id = self.factored_uncached(atoms, terms);
+        self.factored_cache.insert(key, id);
+        id
+    }
+
+    fn factored_uncached(&mut self, atoms: &Atoms, mut terms: Vec<Term>) -> NodeId {
         if terms.is_empty() {
             return self.constant(Rational::ZERO);
         }

@@ -12,7 +12,7 @@ use crate::algebra::{Multivector, Product};
 use crate::blade::{self, Lookup, NullBlade};
 use crate::infer;
 use crate::parse::{BinaryOp, Block, Errors, Expr, ExprKind};
-use crate::polynomial::{Atom, Atoms, Polynomial, Rational};
+use crate::polynomial::{Atom, AtomId, Atoms, Polynomial, Rational};
 use crate::types::{self, NamedType};
 
 /// Coefficients with more terms than this are cut into a named temporary before they enter
@@ -329,8 +329,8 @@ impl Expander {
             "grade" | "max" | "min" => 2,
             "up" if arguments.len() == 1 => 1,
             "up" => 3,
-            "dual" | "reverse" | "scalar" | "down" | "cut" | "sqrt" | "abs" | "signum" | "sin" | "cos" | "norm"
-            | "inverse" => 1,
+            "dual" | "reverse" | "scalar" | "down" | "cut" | "unit" | "sqrt" | "abs" | "signum" | "sin" | "cos"
+            | "norm" | "inverse" => 1,
             _ => {
                 self.errors.spanned(name, format!("unknown cga! function `{function}`; the functions are {FUNCTIONS}"));
                 return None;
@@ -374,6 +374,7 @@ impl Expander {
             }
             "down" => self.down(&x, argument)?,
             "cut" => self.named_coefficients(&x),
+            "unit" => self.unit(x, argument)?,
             "sqrt" => {
                 let s = self.scalar_argument(&x, "`sqrt`", argument)?;
                 Multivector::scalar(self.sqrt(s, argument)?)
@@ -478,6 +479,38 @@ impl Expander {
             coordinates.push((1u8 << i, self.named(position)));
         }
         Some(Multivector::from_terms(coordinates))
+    }
+
+    /// `unit(v)`: `v`, a vector of three Rust scalars, declared unit length. The fact
+    /// `z² = 1 − x² − y²` then simplifies every later product, as Maple would with it.
+    fn unit(&mut self, v: Multivector, argument: &Expr) -> Option<Multivector> {
+        let component = |mask: u8| {
+            let (monomial, c) = v.coefficient(mask).as_single_term().map(|(m, c)| (m.clone(), c))?;
+            match monomial.as_slice() {
+                [(atom, 1)] if c.is_one() => Some(*atom),
+                _ => None,
+            }
+        };
+        let atoms = [component(1), component(2), component(4)];
+        let only_euclidean = v.terms().all(|(mask, _)| matches!(mask, 1 | 2 | 4));
+        let [Some(x), Some(y), Some(z)] = atoms else {
+            self.errors.spanned(
+                &argument.tokens,
+                "`unit` needs a vector of three Rust scalars, `unit(x * e1 + y * e2 + z * e3)`",
+            );
+            return None;
+        };
+        if !only_euclidean || x == y || y == z || x == z || [x, y, z].iter().any(|&a| self.atoms.has_square_fact(a)) {
+            self.errors.spanned(
+                &argument.tokens,
+                "`unit` needs three distinct Rust scalars that no other fact (sqrt, unit, …) defines",
+            );
+            return None;
+        }
+        let square = |a: AtomId| Polynomial::term(vec![(a, 2)], Rational::ONE);
+        let rest = Polynomial::constant(Rational::ONE).sub(&square(x)).sub(&square(y));
+        self.atoms.assume_square(z, rest);
+        Some(v)
     }
 
     /// Every coefficient as a named temporary (see [`Self::named`]).

@@ -416,6 +416,19 @@ impl Atoms {
         id
     }
 
+    /// Whether `id` has a square fact.
+    pub fn has_square_fact(&self, id: AtomId) -> bool {
+        matches!(self.square.get(id as usize), Some(Some(_)))
+    }
+
+    /// Declares `atom² = value` for products formed from now on. `value` must not mention
+    /// `atom` or any atom with a square fact (so rewriting ends).
+    pub fn assume_square(&mut self, atom: AtomId, value: Polynomial) {
+        if let Some(slot) = self.square.get_mut(atom as usize) {
+            *slot = Some(value);
+        }
+    }
+
     fn is_nonnegative(&self, id: AtomId) -> bool {
         match self.definition(id) {
             Atom::Sqrt(_) | Atom::Abs(_) => true,

@@ -6,7 +6,7 @@ use glam::{Quat, Vec3};
 use wide::f32x8;
 
 use crate::core::solve_arm;
-use crate::solver::single::canonical;
+use crate::solver::single::{canonical, untwist};
 use crate::{Arm, ArmPose, IkError};
 
 const LANES: usize = 8;
@@ -67,38 +67,31 @@ impl Arm {
         let padding = Vec3::X * 0.5 * (self.reach().0 + self.reach().1);
         for ((targets, swivels), poses) in targets.chunks(LANES).zip(swivels.chunks(LANES)).zip(poses.chunks_mut(LANES))
         {
-            let mut lanes = [[0.0f32; LANES]; 11];
+            let mut lanes = [[0.0f32; LANES]; 8];
+            let mut turned = [false; LANES];
             for lane in 0..LANES {
                 let (target, swivel) = match targets.get(lane) {
                     Some(&target) => (target, swivels[lane]),
                     None => (padding, 0.0),
                 };
                 let k = self.kernel_inputs(target, swivel);
-                let values = [
-                    k.d,
-                    k.n.x,
-                    k.n.y,
-                    k.n.z,
-                    k.l1,
-                    k.l2,
-                    k.delta,
-                    k.swivel,
-                    k.reference.x,
-                    k.reference.y,
-                    k.reference.z,
-                ];
+                turned[lane] = k.turned;
+                let values = [k.d, k.n.x, k.n.y, k.n.z, k.l1, k.l2, k.delta, k.swivel];
                 for (column, value) in lanes.iter_mut().zip(values) {
                     column[lane] = value;
                 }
             }
-            let [d, nx, ny, nz, l1, l2, delta, swivel, rx, ry, rz] = lanes.map(f32x8::from);
-            let (qs, qe, _) = solve_arm(d, nx, ny, nz, l1, l2, delta, swivel, rx, ry, rz);
+            let [d, nx, ny, nz, l1, l2, delta, swivel] = lanes.map(f32x8::from);
+            let (qs, qe, _) = solve_arm(d, nx, ny, nz, l1, l2, delta, swivel);
             let shoulder = [qs.e23, qs.e31, qs.e12, qs.scalar].map(f32x8::to_array);
             let elbow = [qe.e23, qe.e31, qe.e12, qe.scalar].map(f32x8::to_array);
             let quat =
                 |c: &[[f32; LANES]; 4], lane: usize| Quat::from_xyzw(-c[0][lane], -c[1][lane], -c[2][lane], c[3][lane]);
             for (lane, pose) in poses.iter_mut().enumerate() {
-                *pose = ArmPose { shoulder: canonical(quat(&shoulder, lane)), elbow: canonical(quat(&elbow, lane)) };
+                *pose = ArmPose {
+                    shoulder: untwist(quat(&shoulder, lane), turned[lane]),
+                    elbow: canonical(quat(&elbow, lane)),
+                };
             }
         }
         Ok(())

@@ -5,14 +5,14 @@ use cga_core::{cga_fn, Rotor, Vector};
 cga_fn! {
     /// The shoulder and elbow rotors and the elbow position for a wrist target at distance `d`
     /// in the unit direction `n`, arm lengths `l1`, `l2` (with `delta = (l1 − l2)(l1 + l2)`,
-    /// computed factored by the caller so that it is exactly 0 for equal lengths), a swivel
-    /// angle, and the swivel reference point `r` (`+Z`, or the fallback for targets on the Z axis).
+    /// computed factored by the caller so that it is exactly 0 for equal lengths) and a swivel
+    /// angle. The swivel reference is `+Z`; the caller turns targets on the Z axis away from it.
     ///
     /// The target comes as distance and direction so that the expansion's polynomials in the
     /// direction stay of size 1: in `f32`, |pw|⁸ underflows for targets 1e-5 from the shoulder.
     ///
     /// Inputs must be valid: `0 < d`, `|l1 − l2| ≤ d ≤ l1 + l2` up to rounding (the radicands
-    /// are clamped), and `n × r ≠ 0`.
+    /// are clamped), and `n` not along Z.
     #[inline]
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn solve_arm<T: Scalar>(
@@ -24,12 +24,10 @@ cga_fn! {
         l2: T,
         delta: T,
         swivel: T,
-        rx: T,
-        ry: T,
-        rz: T,
     ) -> (Rotor<T>, Rotor<T>, Vector<T>) {
         // ── Step 1: the elbow point ─────────────────────────────────────────────────────
-        let n: Vector = nx * e1 + ny * e2 + nz * e3;
+        // The target's direction; unit() lets the expansion use nx² + ny² + nz² = 1.
+        let n: Vector = unit(nx * e1 + ny * e2 + nz * e3);
         let w: Vector = d * n;
         let pw = up(w);
         let s1: Sphere = pw - 0.5 * l2 * l2 * einf;          // about the wrist, radius L2
@@ -38,7 +36,7 @@ cga_fn! {
         let s2: OriginSphere = e0 - 0.5 * (l2 * l2 + delta) * einf;
         let c_e: Circle = s1 ^ s2;                           // the elbow circle
         let l_sw: Line = dual(e0 ^ up(n) ^ einf);            // shoulder → wrist, unit
-        let pe2 = up(rx, ry, rz);                            // swivel reference point (+Z)
+        let pe2 = up(0.0, 0.0, 1.0);                         // swivel reference point: +Z
         let pi_swivel_0: Plane = dual(pe2 ^ up(n) ^ e0 ^ einf);
         let q_swivel: Rotor = cos(0.5 * swivel) + sin(0.5 * swivel) * l_sw;
         let pi_swivel: Plane = q_swivel * pi_swivel_0 * reverse(q_swivel);

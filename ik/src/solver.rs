@@ -13,7 +13,9 @@ pub(crate) struct KernelInputs<T, V> {
     pub l2: T,
     pub delta: T,
     pub swivel: T,
-    pub reference: V,
+    /// The target is on the Z axis and was turned by `TURN` (+Y onto +Z), so that the
+    /// kernel's fixed `+Z` reference stands for the world's `+Y`; the shoulder is turned back.
+    pub turned: bool,
 }
 
 macro_rules! arm_solver {
@@ -78,6 +80,16 @@ macro_rules! arm_solver {
             pub elbow: $Quat,
             /// The wrist's rotation relative to the forearm (unit, `w ≥ 0`).
             pub wrist: $Quat,
+        }
+
+        /// The rotation taking `+Y` onto `+Z` (a quarter turn about +X).
+        fn turn() -> $Quat {
+            $Quat::from_rotation_x(core::f64::consts::FRAC_PI_2 as $t)
+        }
+
+        /// The kernel's shoulder in the world frame: turned back if the target was turned.
+        pub(crate) fn untwist(shoulder: $Quat, turned: bool) -> $Quat {
+            canonical(if turned { turn().conjugate() * shoulder } else { shoulder })
         }
 
         /// A unit quaternion with `w ≥ 0` (the same rotation).
@@ -225,8 +237,8 @@ macro_rules! arm_solver {
             /// The solver proper, for a finite target within the (tolerant) shell.
             fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
                 let k = self.kernel_inputs(pw, swivel);
-                let (qs, qe, _elbow) = solve_arm(k.d, k.n.x, k.n.y, k.n.z, k.l1, k.l2, k.delta, k.swivel, k.reference.x, k.reference.y, k.reference.z);
-                $Pose { shoulder: canonical(qs.into()), elbow: canonical(qe.into()) }
+                let (qs, qe, _elbow) = solve_arm(k.d, k.n.x, k.n.y, k.n.z, k.l1, k.l2, k.delta, k.swivel);
+                $Pose { shoulder: untwist(qs.into(), k.turned), elbow: canonical(qe.into()) }
             }
 
             /// The inputs of the `cga!` kernel for a finite target within the shell.
@@ -239,15 +251,9 @@ macro_rules! arm_solver {
                 // solved as the limit of targets approaching along +Z.
                 let tiny = $zero_wrist;
                 let pw = if pw.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { pw };
-                KernelInputs {
-                    d: pw.length(),
-                    n: pw.normalize(),
-                    l1,
-                    l2,
-                    delta: (l1 - l2) * (l1 + l2),
-                    swivel,
-                    reference: swivel_reference(pw),
-                }
+                let turned = swivel_reference(pw) == $Vec3::Y;
+                let pw = if turned { turn() * pw } else { pw };
+                KernelInputs { d: pw.length(), n: pw.normalize(), l1, l2, delta: (l1 - l2) * (l1 + l2), swivel, turned }
             }
 
             /// Checks a target as [`Self::solve`] does: finite and within the (tolerant) shell.
@@ -345,7 +351,7 @@ macro_rules! arm_solver {
             x.to_string().parse().unwrap_or(x as f64)
         }
 
-        /// The swivel reference point: `+Z`, or `+Y` when the wrist is on the Z axis (where
+        /// The swivel reference direction: `+Z`, or `+Y` when the wrist is on the Z axis (where
         /// the reference plane through the shoulder, the wrist and `+Z` collapses). `+Y` is
         /// the limit of the `+Z` reference for wrists approaching the axis from `−Y`.
         fn swivel_reference(pw: $Vec3) -> $Vec3 {
