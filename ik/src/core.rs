@@ -39,7 +39,7 @@ cga_fn! {
         let pe2 = up(0.0, 0.0, 1.0);                         // swivel reference point: +Z
         let pi_swivel_0: Plane = dual(pe2 ^ up(n) ^ e0 ^ einf);
         let q_swivel: Rotor = cos(0.5 * swivel) + sin(0.5 * swivel) * l_sw;
-        let pi_swivel: Plane = q_swivel * pi_swivel_0 * reverse(q_swivel);
+        let pi_swivel: Plane = cut(q_swivel * pi_swivel_0 * reverse(q_swivel));
         // The paper splits the point pair dual(c_e ^ pi_swivel) with (√(PP·PP) − PP)/(einf⌋PP);
         // at full extension PP degenerates and that divides 0 by 0. The same point is the
         // circle's centre plus its radius along the swivel direction: the centre is where the
@@ -47,8 +47,9 @@ cga_fn! {
         // swivel plane's normal turned about l_sw, and the squared radius is clamped at 0.
         let pi_circle: Plane = einf << c_e;                  // = s1 − s2, the circle's plane
         // Named (cut): expanded, |centre|² below would cancel terms of size L2² in f32.
-        let centre: Vector = cut(-(pi_circle << e0) / (pi_circle << pi_circle) * w);
-        let radius_squared = max(l1 * l1 - (centre << centre), 0.0);
+        let along = cut(-(pi_circle << e0) / (pi_circle << pi_circle) * d);
+        let centre: Vector = along * n;
+        let radius_squared = max(l1 * l1 - along * along, 0.0);
         let towards: Vector = pi_swivel << l_sw;
         // cut: the elbow's coordinates become named numbers. Expanded symbolically, the later
         // products with p_e would cancel terms of size |pw|² against L2² in f32.
@@ -66,8 +67,8 @@ cga_fn! {
         let c4 = cut(-scalar(l_se << l_ew) / (l1 * l2));
         let s4 = cut(norm(p_e ^ w) / (l1 * l2));
         let h4 = signum(c4);
-        let a4 = 0.5 * (1.0 + h4) * (1.0 + c4) + 0.5 * (1.0 - h4) * s4;
-        let b4 = 0.5 * (1.0 + h4) * s4 + 0.5 * (1.0 - h4) * (1.0 - c4);
+        let a4 = cut(0.5 * (1.0 + h4) * (1.0 + c4) + 0.5 * (1.0 - h4) * s4);
+        let b4 = cut(0.5 * (1.0 + h4) * s4 + 0.5 * (1.0 - h4) * (1.0 - c4));
         let qe: Rotor = (a4 + b4 * e32) / sqrt(a4 * a4 + b4 * b4);
 
         // ── Step 3: rotate until the elbow position matches ────────────────────────────
@@ -79,7 +80,7 @@ cga_fn! {
         let p_ze = up(0.0, 0.0, sigma * l1);
         let l_m: Line = dual(e0 ^ (p_ze + pe) ^ einf);
         let flip: Rotor = 0.5 * (1.0 + sigma) + 0.5 * (1.0 - sigma) * e32;
-        let q12: Rotor = l_m / norm(l_m) * flip;
+        let q12: Rotor = cut(l_m / norm(l_m) * flip);
 
         // ── Step 4: the shoulder quaternion ────────────────────────────────────────────
         // pi_yz2 is the rotated yz-plane (normal q12 e1); the twist q3 about the upper arm
@@ -90,8 +91,8 @@ cga_fn! {
         let c3 = cut(-scalar(pi_yz2 << pi_swivel) / norm(pi_swivel));
         let s3 = cut(-scalar(pi_xz2 << pi_swivel) / norm(pi_swivel));
         let h3 = signum(c3);
-        let a3 = 0.5 * (1.0 + h3) * (1.0 + c3) + 0.5 * (1.0 - h3) * s3;
-        let b3 = 0.5 * (1.0 + h3) * s3 + 0.5 * (1.0 - h3) * (1.0 - c3);
+        let a3 = cut(0.5 * (1.0 + h3) * (1.0 + c3) + 0.5 * (1.0 - h3) * s3);
+        let b3 = cut(0.5 * (1.0 + h3) * s3 + 0.5 * (1.0 - h3) * (1.0 - c3));
         let q3: Rotor = (a3 + b3 * e21) / sqrt(a3 * a3 + b3 * b3);
         let qs: Rotor = q12 * q3;
         (qs, qe, p_e)
