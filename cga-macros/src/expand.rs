@@ -327,6 +327,7 @@ impl Expander {
         let function = name.to_string();
         let arity = match function.as_str() {
             "grade" | "max" | "min" => 2,
+            "unit" if arguments.len() == 2 => 2,
             "up" if arguments.len() == 1 => 1,
             "up" => 3,
             "dual" | "reverse" | "scalar" | "down" | "cut" | "unit" | "sqrt" | "abs" | "signum" | "sin" | "cos"
@@ -374,7 +375,13 @@ impl Expander {
             }
             "down" => self.down(&x, argument)?,
             "cut" => self.named_coefficients(&x),
-            "unit" => self.unit(x, argument)?,
+            "unit" => {
+                let radius = match values.get(1) {
+                    Some(r) => Some(self.scalar_argument(r, "the radius of `unit(v, r)`", &arguments[1])?),
+                    None => None,
+                };
+                self.unit(x, radius, argument)?
+            }
             "sqrt" => {
                 let s = self.scalar_argument(&x, "`sqrt`", argument)?;
                 Multivector::scalar(self.sqrt(s, argument)?)
@@ -481,9 +488,10 @@ impl Expander {
         Some(Multivector::from_terms(coordinates))
     }
 
-    /// `unit(v)`: `v`, a vector of three Rust scalars, declared unit length. The fact
-    /// `z² = 1 − x² − y²` then simplifies every later product, as Maple would with it.
-    fn unit(&mut self, v: Multivector, argument: &Expr) -> Option<Multivector> {
+    /// `unit(v)` / `unit(v, r)`: `v`, a vector of three named scalars (Rust inputs or `cut`
+    /// values), declared of length 1 / `r`. The fact `z² = r² − x² − y²` then simplifies every
+    /// later product, as Maple would with it.
+    fn unit(&mut self, v: Multivector, radius: Option<Polynomial>, argument: &Expr) -> Option<Multivector> {
         let component = |mask: u8| {
             let (monomial, c) = v.coefficient(mask).as_single_term().map(|(m, c)| (m.clone(), c))?;
             match monomial.as_slice() {
@@ -496,7 +504,7 @@ impl Expander {
         let [Some(x), Some(y), Some(z)] = atoms else {
             self.errors.spanned(
                 &argument.tokens,
-                "`unit` needs a vector of three Rust scalars, `unit(x * e1 + y * e2 + z * e3)`",
+                "`unit` needs a vector of three named scalars, `unit(x * e1 + y * e2 + z * e3)` or `unit(cut(v))`",
             );
             return None;
         };
@@ -508,7 +516,17 @@ impl Expander {
             return None;
         }
         let square = |a: AtomId| Polynomial::term(vec![(a, 2)], Rational::ONE);
-        let rest = Polynomial::constant(Rational::ONE).sub(&square(x)).sub(&square(y));
+        let radius_squared = match radius {
+            Some(r) => {
+                if r.atoms_in().any(|a| [x, y, z].contains(&a)) {
+                    self.errors.spanned(&argument.tokens, "the radius of `unit(v, r)` cannot depend on v");
+                    return None;
+                }
+                r.mul(&r, &self.atoms)
+            }
+            None => Polynomial::constant(Rational::ONE),
+        };
+        let rest = radius_squared.sub(&square(x)).sub(&square(y));
         self.atoms.assume_square(z, rest);
         Some(v)
     }
@@ -524,7 +542,8 @@ impl Expander {
         match p.as_single_term() {
             Some((monomial, _)) if monomial.len() <= 1 => p,
             _ if p.is_zero() => p,
-            _ => self.cut(&p),
+            // Named as is (no scale pulled out), so its uses carry no constant factor.
+            _ => Polynomial::atom(self.atoms.intern(Atom::Cut(p))),
         }
     }
 

@@ -285,6 +285,11 @@ impl Polynomial {
         }
     }
 
+    /// Every atom the polynomial mentions.
+    pub fn atoms_in(&self) -> impl Iterator<Item = AtomId> + '_ {
+        self.terms.keys().flat_map(|m| m.iter().map(|&(a, _)| a))
+    }
+
     pub fn has_overflow(&self) -> bool {
         self.terms.values().any(|c| c.is_overflow())
     }

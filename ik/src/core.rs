@@ -40,6 +40,8 @@ cga_fn! {
         let pi_swivel_0: Plane = dual(pe2 ^ up(n) ^ e0 ^ einf);
         let q_swivel: Rotor = cos(0.5 * swivel) + sin(0.5 * swivel) * l_sw;
         let pi_swivel: Plane = cut(q_swivel * pi_swivel_0 * reverse(q_swivel));
+        // The rotor keeps the plane's norm, |n × Z|: computed before the cut, it simplifies.
+        let pi_norm = norm(pi_swivel_0);
         // The paper splits the point pair dual(c_e ^ pi_swivel) with (√(PP·PP) − PP)/(einf⌋PP);
         // at full extension PP degenerates and that divides 0 by 0. The same point is the
         // circle's centre plus its radius along the swivel direction: the centre is where the
@@ -51,9 +53,11 @@ cga_fn! {
         let centre: Vector = along * n;
         let radius_squared = max(l1 * l1 - along * along, 0.0);
         let towards: Vector = pi_swivel << l_sw;
-        // cut: the elbow's coordinates become named numbers. Expanded symbolically, the later
-        // products with p_e would cancel terms of size |pw|² against L2² in f32.
-        let p_e: Vector = cut(centre + sqrt(radius_squared) / norm(towards) * towards);
+        // cut: the elbow's coordinates become named numbers (expanded symbolically, the later
+        // products with p_e would cancel terms of size |pw|² against L2² in f32), and unit(…, l1)
+        // keeps the fact that the elbow lies on the sphere of radius L1.
+        // |towards| = |pi_swivel| |l_sw| (normal ⟂ line, |l_sw| = 1) = pi_norm.
+        let p_e: Vector = unit(cut(centre + sqrt(radius_squared) / pi_norm * towards), l1);
         let pe = up(p_e);
 
         // ── Step 2: the elbow quaternion ───────────────────────────────────────────────
@@ -88,8 +92,8 @@ cga_fn! {
         // y normals, so no _sign = 0/0 arises when the wrist lies on pi_yz2.
         let pi_yz2: Plane = q12 * e1 * reverse(q12);
         let pi_xz2: Plane = q12 * e2 * reverse(q12);
-        let c3 = cut(-scalar(pi_yz2 << pi_swivel) / norm(pi_swivel));
-        let s3 = cut(-scalar(pi_xz2 << pi_swivel) / norm(pi_swivel));
+        let c3 = cut(-scalar(pi_yz2 << pi_swivel) / pi_norm);
+        let s3 = cut(-scalar(pi_xz2 << pi_swivel) / pi_norm);
         let h3 = signum(c3);
         let a3 = cut(0.5 * (1.0 + h3) * (1.0 + c3) + 0.5 * (1.0 - h3) * s3);
         let b3 = cut(0.5 * (1.0 + h3) * s3 + 0.5 * (1.0 - h3) * (1.0 - c3));
