@@ -75,7 +75,7 @@ pub fn up(coordinates: &[Polynomial], atoms: &Atoms) -> Multivector {
 }
 
 const FUNCTIONS: &str =
-    "dual, reverse, grade, scalar, up, down, cut, sqrt, abs, signum, sin, cos, max, min, norm, inverse";
+    "dual, reverse, grade, scalar, up, down, cut, unit, sqrt, abs, signum, sin, cos, max, min, norm, inverse";
 
 /// Evaluates a parsed block.
 pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
