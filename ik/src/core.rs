@@ -84,7 +84,9 @@ cga_fn! {
         let p_ze = up(0.0, 0.0, sigma * l1);
         let l_m: Line = dual(e0 ^ (p_ze + pe) ^ einf);
         let flip: Rotor = 0.5 * (1.0 + sigma) + 0.5 * (1.0 - sigma) * e32;
-        let q12: Rotor = cut(l_m / norm(l_m) * flip);
+        // |p_ze + p_e|² = 2 L1 (L1 + σ p_e·e3): both points lie on the sphere of radius L1,
+        // and σ p_e·e3 ≥ 0, so this norm has no cancellation.
+        let q12: Rotor = cut(l_m / sqrt(2.0 * l1 * (l1 + sigma * scalar(p_e << e3))) * flip);
 
         // ── Step 4: the shoulder quaternion ────────────────────────────────────────────
         // pi_yz2 is the rotated yz-plane (normal q12 e1); the twist q3 about the upper arm

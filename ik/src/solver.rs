@@ -218,20 +218,27 @@ macro_rules! arm_solver {
                 if distance == 0.0 && min > 0.0 {
                     return Err(IkError::Unreachable { distance: 0.0, min: widen(min), max: widen(max) });
                 }
+                // The ray's direction from the target scaled by its largest coordinate: neither
+                // |pw| (which can overflow) nor max / |pw| (which can underflow) is needed.
+                let direction = (pw / pw.abs().max_element()).normalize();
                 let clamped = if distance > max {
-                    pw * (max / distance)
+                    direction * max
                 } else if distance < min {
-                    pw * (min / distance)
+                    direction * min
                 } else {
                     pw
                 };
                 Ok(self.solve_reachable(clamped, swivel))
             }
 
-            /// `|pw|`, computed in units of the arm so that it cannot overflow.
+            /// `|pw|`, computed in units of its largest coordinate so that it cannot overflow.
             fn distance(&self, pw: $Vec3) -> $t {
-                let scale = self.l1 + self.l2;
-                (pw / scale).length() * scale
+                let largest = pw.abs().max_element();
+                if largest == 0.0 || !largest.is_finite() {
+                    largest
+                } else {
+                    (pw / largest).length() * largest
+                }
             }
 
             /// The solver proper, for a finite target within the (tolerant) shell.

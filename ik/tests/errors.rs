@@ -168,3 +168,23 @@ fn the_most_unequal_accepted_arms_still_give_finite_poses() {
         }
     }
 }
+
+#[test]
+fn extreme_magnitudes_are_measured_and_clamped_without_overflow() {
+    // |pw| would overflow f32, and max/|pw| would underflow: the ray is still followed.
+    let arm = Arm::new(1.4e-30, 1.3e-30).unwrap();
+    for target in [Vec3::new(f32::MAX, 0.0, -6.4e35), Vec3::new(0.0, 0.0, 1e30), Vec3::new(3e-30, 0.0, 0.0)] {
+        let pose = arm.solve_clamped(target, 0.0).unwrap();
+        let (_, wrist) = arm.forward(&pose);
+        // All three lie beyond the reach of 2.7e-30: the wrist goes to the end of the ray.
+        let expected = (target / target.abs().max_element()).normalize() * 2.7e-30;
+        assert!(wrist.distance(expected) < 1e-5 * 2.7e-30, "{target:?}: {wrist:?}");
+        assert!(pose.shoulder.is_normalized() && pose.elbow.is_normalized());
+    }
+    let Err(IkError::Unreachable { distance, .. }) =
+        Arm::new(1.0, 1.0).unwrap().solve(Vec3::new(f32::MAX, f32::MAX, 0.0), 0.0)
+    else {
+        panic!("out of reach")
+    };
+    assert!(distance > 3e38);
+}

@@ -1,0 +1,23 @@
+//! The solver block's expansion may not grow: a change to the macro or the block that adds
+//! operations fails here. (Lower them and lower these bounds.)
+
+#[test]
+fn the_solver_block_costs_no_more_than_today() {
+    let ops = ik::EXPANSION.operations;
+    println!("{}", ops);
+    assert!(ops.multiplications <= 117, "{ops}");
+    assert!(ops.additions <= 69, "{ops}");
+    assert!(ops.divisions <= 7, "{ops}");
+    assert!(ops.square_roots <= 6, "{ops}");
+    assert!(ops.trigonometric <= 2, "one sin/cos pair: {ops}");
+    assert!(ops.sign_functions <= 3 && ops.comparisons <= 1, "{ops}");
+}
+
+#[test]
+fn the_expansion_is_straight_line_scalar_code() {
+    let source = ik::EXPANSION.source;
+    for forbidden in ["Multivector", "for ", "while ", "loop", "if ", "match "] {
+        assert!(!source.contains(forbidden), "`{forbidden}` in the solver's expansion");
+    }
+    assert!(source.lines().all(|l| l.starts_with("let t") || l.starts_with("(::cga_core::Rotor")));
+}
