@@ -84,23 +84,26 @@ cga_fn! {
         let p_ze = up(0.0, 0.0, sigma * l1);
         let l_m: Line = dual(e0 ^ (p_ze + pe) ^ einf);
         let flip: Rotor = 0.5 * (1.0 + sigma) + 0.5 * (1.0 - sigma) * e32;
-        // |p_ze + p_e|² = 2 L1 (L1 + σ p_e·e3): both points lie on the sphere of radius L1,
-        // and σ p_e·e3 ≥ 0, so this norm has no cancellation.
-        let q12: Rotor = cut(l_m / sqrt(2.0 * l1 * (l1 + sigma * scalar(p_e << e3))) * flip);
+        // q12 = l_m / |l_m| · flip, with |l_m|² = |p_ze + p_e|² = 2 L1 (L1 + σ p_e·e3) (both
+        // points lie on the sphere of radius L1, and σ p_e·e3 ≥ 0: no cancellation). It is kept
+        // unnormalised: its sandwiches below need only |l_m|², and its square root is merged
+        // with q3's (√a·√b = √(ab)): one square root and one division fewer on the way to qs.
+        let l_m_squared = 2.0 * l1 * (l1 + sigma * scalar(p_e << e3));
+        let q12_unnormalised: Rotor = cut(l_m * flip);
 
         // ── Step 4: the shoulder quaternion ────────────────────────────────────────────
         // pi_yz2 is the rotated yz-plane (normal q12 e1); the twist q3 about the upper arm
         // turns it onto the swivel plane. Its cosine and sine come from the rotated x and
         // y normals, so no _sign = 0/0 arises when the wrist lies on pi_yz2.
-        let pi_yz2: Plane = q12 * e1 * reverse(q12);
-        let pi_xz2: Plane = q12 * e2 * reverse(q12);
+        let pi_yz2: Plane = q12_unnormalised * e1 * reverse(q12_unnormalised) / l_m_squared;
+        let pi_xz2: Plane = q12_unnormalised * e2 * reverse(q12_unnormalised) / l_m_squared;
         let c3 = cut(-scalar(pi_yz2 << pi_swivel) / pi_norm);
         let s3 = cut(-scalar(pi_xz2 << pi_swivel) / pi_norm);
         let h3 = signum(c3);
         let a3 = cut(0.5 * (1.0 + h3) * (1.0 + c3) + 0.5 * (1.0 - h3) * s3);
         let b3 = cut(0.5 * (1.0 + h3) * s3 + 0.5 * (1.0 - h3) * (1.0 - c3));
-        let q3: Rotor = (a3 + b3 * e21) / sqrt(a3 * a3 + b3 * b3);
-        let qs: Rotor = q12 * q3;
+        let q3_unnormalised: Rotor = a3 + b3 * e21;
+        let qs: Rotor = q12_unnormalised * q3_unnormalised / sqrt(l_m_squared * (a3 * a3 + b3 * b3));
         (qs, qe, p_e)
     }
 

@@ -5,10 +5,10 @@
 fn the_solver_block_costs_no_more_than_today() {
     let ops = ik::EXPANSION.operations;
     println!("{}", ops);
-    assert!(ops.multiplications <= 117, "{ops}");
-    assert!(ops.additions <= 69, "{ops}");
+    assert!(ops.multiplications <= 118, "{ops}");
+    assert!(ops.additions <= 70, "{ops}");
     assert!(ops.divisions <= 7, "{ops}");
-    assert!(ops.square_roots <= 6, "{ops}");
+    assert!(ops.square_roots <= 5, "{ops}");
     assert!(ops.trigonometric <= 2, "one sin/cos pair: {ops}");
     assert!(ops.sign_functions <= 3 && ops.comparisons <= 1, "{ops}");
 }

@@ -280,3 +280,41 @@ mod added_functions {
         );
     }
 }
+
+mod unit_facts {
+    use super::*;
+
+    #[test]
+    fn unit_vectors_give_the_same_numbers_with_their_fact() {
+        check_unary::<Vector<f64>>(
+            |v| {
+                let v = glam::DVec3::new(v.e1, v.e2, v.e3).normalize();
+                let (x, y, z) = (v.x, v.y, v.z);
+                cga! { let n = unit(x * e1 + y * e2 + z * e3); let m: Multivector = n * n * e1 + (n ^ e12) * n + dual(up(n)); m }
+            },
+            |v| {
+                let n = glam::DVec3::new(v.coefficients[1], v.coefficients[2], v.coefficients[4]).normalize();
+                let n = Multivector::vector(n.x, n.y, n.z);
+                n * n * Multivector::blade("e1").unwrap()
+                    + (n ^ Multivector::blade("e12").unwrap()) * n
+                    + Multivector::up(n.coefficients[1], n.coefficients[2], n.coefficients[4]).dual()
+            },
+        );
+    }
+
+    #[test]
+    fn unit_with_a_radius() {
+        check_unary::<Vector<f64>>(
+            |v| {
+                let v = glam::DVec3::new(v.e1, v.e2, v.e3).normalize() * 1.7;
+                let (x, y, z, r) = (v.x, v.y, v.z, 1.7);
+                cga! { let p = unit(cut(x * e1 + y * e2 + z * e3), r); let m: Multivector = p * p + up(p); m }
+            },
+            |v| {
+                let p = glam::DVec3::new(v.coefficients[1], v.coefficients[2], v.coefficients[4]).normalize() * 1.7;
+                let p = Multivector::vector(p.x, p.y, p.z);
+                p * p + Multivector::up(p.coefficients[1], p.coefficients[2], p.coefficients[4])
+            },
+        );
+    }
+}
