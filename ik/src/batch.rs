@@ -6,7 +6,7 @@ use glam::{Quat, Vec3};
 use wide::f32x8;
 
 use crate::core::solve_arm;
-use crate::solver::single::{canonical, untwist};
+use crate::solver::single::{AXIS, ZERO_WRIST};
 use crate::{Arm, ArmPose, IkError};
 
 const LANES: usize = 8;
@@ -60,40 +60,92 @@ impl Arm {
             swivels.len(),
             poses.len()
         );
-        for (index, (&target, &swivel)) in targets.iter().zip(swivels).enumerate() {
-            self.check(target, swivel).map_err(|error| BatchError { index, error })?;
-        }
-        // Padding lanes solve a harmless reachable target whose result is dropped.
-        let padding = Vec3::X * 0.5 * (self.reach().0 + self.reach().1);
-        for ((targets, swivels), poses) in targets.chunks(LANES).zip(swivels.chunks(LANES)).zip(poses.chunks_mut(LANES))
-        {
-            let mut lanes = [[0.0f32; LANES]; 8];
-            let mut turned = [false; LANES];
-            for lane in 0..LANES {
-                let (target, swivel) = match targets.get(lane) {
-                    Some(&target) => (target, swivels[lane]),
-                    None => (padding, 0.0),
-                };
-                let k = self.kernel_inputs(target, swivel);
-                turned[lane] = k.turned;
-                let values = [k.d, k.n.x, k.n.y, k.n.z, k.l1, k.l2, k.delta, k.swivel];
-                for (column, value) in lanes.iter_mut().zip(values) {
-                    column[lane] = value;
+        let (min, max) = self.reach();
+        // Half the tolerance: a lane near its edge is left to `check`, so the batch accepts
+        // exactly what `solve` accepts.
+        let slack = 0.5 * Self::TOLERANCE * max;
+        let (inside, outside) = (f32x8::splat((min - slack).max(0.0).powi(2)), f32x8::splat((max + slack).powi(2)));
+        // Every target is checked before anything is written: eight at a time, and by `check`
+        // itself (exactly as `solve`) for a chunk with a lane that the fast test doubts.
+        for (chunk, (targets, swivels)) in targets.chunks(LANES).zip(swivels.chunks(LANES)).enumerate() {
+            let [x, y, z, swivel] = gather(targets, swivels, Vec3::X * max, 0.0);
+            let squared = x * x + y * y + z * z;
+            let finite = x.is_finite() & y.is_finite() & z.is_finite() & swivel.is_finite();
+            let fine = finite & squared.simd_ge(inside) & squared.simd_le(outside);
+            if fine.to_bitmask() != 0xff {
+                for (lane, (&target, &swivel)) in targets.iter().zip(swivels).enumerate() {
+                    self.check(target, swivel).map_err(|error| BatchError { index: chunk * LANES + lane, error })?;
                 }
             }
-            let [d, nx, ny, nz, l1, l2, delta, swivel] = lanes.map(f32x8::from);
-            let (qs, qe, _) = solve_arm(d, nx, ny, nz, l1, l2, delta, swivel);
-            let shoulder = [qs.e23, qs.e31, qs.e12, qs.scalar].map(f32x8::to_array);
-            let elbow = [qe.e23, qe.e31, qe.e12, qe.scalar].map(f32x8::to_array);
-            let quat =
-                |c: &[[f32; LANES]; 4], lane: usize| Quat::from_xyzw(-c[0][lane], -c[1][lane], -c[2][lane], c[3][lane]);
+        }
+        let (inverse_scale, l1, l2) = (1.0 / (self.upper_arm() + self.forearm()), self.upper_arm(), self.forearm());
+        let (l1, l2) = (f32x8::splat(l1 * inverse_scale), f32x8::splat(l2 * inverse_scale));
+        let delta = (l1 - l2) * (l1 + l2);
+        let padding = Vec3::X * 0.5 * (min + max);
+        for ((targets, swivels), poses) in targets.chunks(LANES).zip(swivels.chunks(LANES)).zip(poses.chunks_mut(LANES))
+        {
+            let [x, y, z, swivel] = gather(targets, swivels, padding, 0.0);
+            let (x, y, z) = (x * inverse_scale, y * inverse_scale, z * inverse_scale);
+            // As `kernel_inputs`, lane-wise: a wrist at the shoulder is the limit along +Z, and
+            // a target on the Z axis is turned by a quarter turn about +X (+Y onto +Z).
+            let tiny = f32x8::splat(ZERO_WRIST);
+            let at_shoulder = (x * x + y * y + z * z).simd_lt(tiny * tiny);
+            let (x, y, z) = (
+                at_shoulder.bitselect(f32x8::ZERO, x),
+                at_shoulder.bitselect(f32x8::ZERO, y),
+                at_shoulder.bitselect(tiny, z),
+            );
+            let turned = x.abs().max(y.abs()).simd_le(f32x8::splat(AXIS) * (x * x + y * y + z * z).sqrt());
+            let (y, z) = (turned.bitselect(-z, y), turned.bitselect(y, z));
+            let d = (x * x + y * y + z * z).sqrt();
+            let inverse_d = f32x8::ONE / d;
+            let (qs, qe, _) = solve_arm(d, x * inverse_d, y * inverse_d, z * inverse_d, l1, l2, delta, swivel);
+            // Back to quaternions (i = e3∧e2, j = e1∧e3, k = e2∧e1), the turn undone, unit, w ≥ 0.
+            let shoulder = [-qs.e23, -qs.e31, -qs.e12, qs.scalar];
+            let shoulder = untwist(shoulder, turned);
+            let shoulder = canonical(shoulder).map(f32x8::to_array);
+            let elbow = canonical([-qe.e23, -qe.e31, -qe.e12, qe.scalar]).map(f32x8::to_array);
             for (lane, pose) in poses.iter_mut().enumerate() {
-                *pose = ArmPose {
-                    shoulder: untwist(quat(&shoulder, lane), turned[lane]),
-                    elbow: canonical(quat(&elbow, lane)),
-                };
+                let quat = |q: &[[f32; LANES]; 4]| Quat::from_xyzw(q[0][lane], q[1][lane], q[2][lane], q[3][lane]);
+                *pose = ArmPose { shoulder: quat(&shoulder), elbow: quat(&elbow) };
             }
         }
         Ok(())
     }
+}
+
+/// The lanes of a chunk: x, y, z and swivel; missing lanes get the padding target.
+fn gather(targets: &[Vec3], swivels: &[f32], padding: Vec3, padding_swivel: f32) -> [f32x8; 4] {
+    let mut lanes = [[0.0f32; LANES]; 4];
+    for lane in 0..LANES {
+        let (target, swivel) = match targets.get(lane) {
+            Some(&target) => (target, swivels[lane]),
+            None => (padding, padding_swivel),
+        };
+        for (column, value) in lanes.iter_mut().zip([target.x, target.y, target.z, swivel]) {
+            column[lane] = value;
+        }
+    }
+    lanes.map(f32x8::from)
+}
+
+/// `conj(turn) * q` in the lanes where `turned`; `turn` is a quarter turn about +X.
+fn untwist([x, y, z, w]: [f32x8; 4], turned: f32x8) -> [f32x8; 4] {
+    // conj(turn) = (−s, 0, 0, c), c = s = √½: w' = c w + s x, x' = c x − s w, y' = c y + s z,
+    // z' = c z − s y.
+    let h = f32x8::splat(core::f32::consts::FRAC_1_SQRT_2);
+    let turned_back = [h * (x - w), h * (y + z), h * (z - y), h * (w + x)];
+    [
+        turned.bitselect(turned_back[0], x),
+        turned.bitselect(turned_back[1], y),
+        turned.bitselect(turned_back[2], z),
+        turned.bitselect(turned_back[3], w),
+    ]
+}
+
+/// Unit length with `w ≥ 0`, lane-wise.
+fn canonical([x, y, z, w]: [f32x8; 4]) -> [f32x8; 4] {
+    let length = (x * x + y * y + z * z + w * w).sqrt();
+    let sign = w.simd_lt(f32x8::ZERO).bitselect(f32x8::splat(-1.0), f32x8::ONE) / length;
+    [x * sign, y * sign, z * sign, w * sign]
 }

@@ -82,6 +82,11 @@ macro_rules! arm_solver {
             pub wrist: $Quat,
         }
 
+        /// How close to the shoulder a wrist counts as at it, in units of `L1 + L2`.
+        pub(crate) const ZERO_WRIST: $t = $zero_wrist;
+        /// How close to the Z axis a target counts as on it (relative to its distance).
+        pub(crate) const AXIS: $t = $axis;
+
         /// The rotation taking `+Y` onto `+Z` (a quarter turn about +X).
         fn turn() -> $Quat {
             $Quat::from_rotation_x(core::f64::consts::FRAC_PI_2 as $t)
@@ -252,14 +257,16 @@ macro_rules! arm_solver {
             pub(crate) fn kernel_inputs(&self, pw: $Vec3, swivel: $t) -> KernelInputs<$t, $Vec3> {
                 // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
                 // square of the expansion far from overflow and underflow, whatever the units.
-                let scale = self.l1 + self.l2;
-                let (l1, l2, pw) = (self.l1 / scale, self.l2 / scale, pw / scale);
+                // (The same arithmetic as `solve_many`'s lanes, so both give the same poses.)
+                let inverse_scale = 1.0 / (self.l1 + self.l2);
+                let (l1, l2, pw) = (self.l1 * inverse_scale, self.l2 * inverse_scale, pw * inverse_scale);
                 // A wrist at the shoulder (reachable only when L1 = L2) has no direction: it is
                 // solved as the limit of targets approaching along +Z.
-                let tiny = $zero_wrist;
-                let pw = if pw.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { pw };
+                let tiny = ZERO_WRIST;
+                let pw = if pw.length_squared() < tiny * tiny { $Vec3::new(0.0, 0.0, tiny) } else { pw };
                 let turned = swivel_reference(pw) == $Vec3::Y;
-                let pw = if turned { turn() * pw } else { pw };
+                // The quarter turn about +X, exactly: (x, y, z) → (x, −z, y).
+                let pw = if turned { $Vec3::new(pw.x, -pw.z, pw.y) } else { pw };
                 KernelInputs { d: pw.length(), n: pw.normalize(), l1, l2, delta: (l1 - l2) * (l1 + l2), swivel, turned }
             }
 
@@ -362,7 +369,7 @@ macro_rules! arm_solver {
         /// the reference plane through the shoulder, the wrist and `+Z` collapses). `+Y` is
         /// the limit of the `+Z` reference for wrists approaching the axis from `−Y`.
         fn swivel_reference(pw: $Vec3) -> $Vec3 {
-            if pw.x.abs().max(pw.y.abs()) <= $axis * pw.length() {
+            if pw.x.abs().max(pw.y.abs()) <= AXIS * pw.length() {
                 $Vec3::Y
             } else {
                 $Vec3::Z
