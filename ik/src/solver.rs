@@ -236,8 +236,13 @@ macro_rules! arm_solver {
                 Ok(self.solve_reachable(clamped, swivel))
             }
 
-            /// `|pw|`, computed in units of its largest coordinate so that it cannot overflow.
+            /// `|pw|`; in units of its largest coordinate where the plain sum of squares would
+            /// overflow or underflow.
             fn distance(&self, pw: $Vec3) -> $t {
+                let squared = pw.length_squared();
+                if squared.is_finite() && squared >= <$t>::MIN_POSITIVE {
+                    return squared.sqrt();
+                }
                 let largest = pw.abs().max_element();
                 if largest == 0.0 || !largest.is_finite() {
                     largest

@@ -1,0 +1,24 @@
+//! Runs one f32 solver over the benchmark inputs 100 times, for
+//! `valgrind --tool=callgrind` (instruction counts are stable on a shared machine, unlike
+//! timings): `cargo build --release -p benches --example profile_solve`, then
+//! `valgrind --tool=callgrind target/release/examples/profile_solve cga` (or `conventional`,
+//! `glam_by_hand`).
+
+use std::hint::black_box;
+
+fn main() {
+    let which = std::env::args().nth(1).unwrap_or_else(|| "cga".into());
+    let (targets, swivels) = benches::inputs_f32();
+    let arm = ik::Arm::new(1.4, 1.3).unwrap();
+    let mut sum = 0.0;
+    for _ in 0..100 {
+        for (&t, &s) in targets.iter().zip(&swivels) {
+            sum += match which.as_str() {
+                "cga" => arm.solve(black_box(t), black_box(s)).unwrap().shoulder.w,
+                "conventional" => benches::conventional::single::solve(1.4, 1.3, black_box(t), black_box(s)).shoulder.w,
+                _ => benches::glam_by_hand::single::solve(1.4, 1.3, black_box(t), black_box(s)).0.w,
+            };
+        }
+    }
+    println!("{sum}");
+}
