@@ -527,6 +527,11 @@ impl Expander {
             None => Polynomial::constant(Rational::ONE),
         };
         let rest = radius_squared.sub(&square(x)).sub(&square(y));
+        if rest.atoms_in().any(|a| a == z) {
+            // A fact of the radius mentions z again: rewriting z² would never end.
+            self.errors.spanned(&argument.tokens, "the radius of `unit(v, r)` cannot depend on v");
+            return None;
+        }
         self.atoms.assume_square(z, rest);
         Some(v)
     }

@@ -249,6 +249,10 @@ mod never_panics {
             "let a = 1; let a = a + 1; a",
             "abs(-x) + signum(0) + signum(-2) + sin(0) + cos(0)",
             "self.l1 * e1 + std::f64::consts::PI * e2",
+            // Facts that would rewrite forever are refused.
+            "let w = unit(z * e1 + q * e2 + p * e3); let v = unit(x * e1 + y * e2 + z * e3, p); v",
+            "let v = unit(x * e1 + x * e2 + z * e3); v",
+            "let v = unit(x * e1 + y * e2 + z * e3, z); v",
         ] {
             expand(source).unwrap();
         }
