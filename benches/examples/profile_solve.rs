@@ -2,7 +2,7 @@
 //! `valgrind --tool=callgrind` (instruction counts are stable on a shared machine, unlike
 //! timings): `cargo build --release -p benches --example profile_solve`, then
 //! `valgrind --tool=callgrind target/release/examples/profile_solve cga` (or `conventional`,
-//! `glam_by_hand`).
+//! `glam_by_hand`, `cga_batch`).
 
 use std::hint::black_box;
 
@@ -11,6 +11,15 @@ fn main() {
     let (targets, swivels) = benches::inputs_f32();
     let arm = ik::Arm::new(1.4, 1.3).unwrap();
     let mut sum = 0.0;
+    if which == "cga_batch" {
+        let mut poses = vec![ik::ArmPose { shoulder: glam::Quat::IDENTITY, elbow: glam::Quat::IDENTITY }; targets.len()];
+        for _ in 0..100 {
+            arm.solve_many(black_box(&targets), black_box(&swivels), &mut poses).unwrap();
+            sum += poses[0].shoulder.w;
+        }
+        println!("{sum}");
+        return;
+    }
     for _ in 0..100 {
         for (&t, &s) in targets.iter().zip(&swivels) {
             sum += match which.as_str() {
