@@ -8,8 +8,8 @@
 //! parse  → infer (blade sets, type checks) → expand (symbolic multivectors) → emit (scalar Rust)
 //! ```
 //!
-//! with the algebra beneath: [`polynomial`] (exact symbolic coefficients), [`algebra`] (the one
-//! product engine), [`blade`] (blade names, null ↔ orthonormal basis) and [`types`] (the
+//! with the algebra beneath: `polynomial` (exact symbolic coefficients), `algebra` (the one
+//! product engine), `blade` (blade names, null ↔ orthonormal basis) and `types` (the
 //! named types' layouts).
 #![forbid(unsafe_code)]
 
