@@ -12,7 +12,8 @@ fn main() {
     let arm = ik::Arm::new(1.4, 1.3).unwrap();
     let mut sum = 0.0;
     if which == "cga_batch" {
-        let mut poses = vec![ik::ArmPose { shoulder: glam::Quat::IDENTITY, elbow: glam::Quat::IDENTITY }; targets.len()];
+        let mut poses =
+            vec![ik::ArmPose { shoulder: glam::Quat::IDENTITY, elbow: glam::Quat::IDENTITY }; targets.len()];
         for _ in 0..100 {
             arm.solve_many(black_box(&targets), black_box(&swivels), &mut poses).unwrap();
             sum += poses[0].shoulder.w;
