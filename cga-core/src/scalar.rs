@@ -36,6 +36,8 @@ pub trait Scalar:
     fn max(self, other: Self) -> Self;
     /// The smaller of two values (the other one if either is NaN, as `f64::min`).
     fn min(self, other: Self) -> Self;
+    /// `if_nonnegative` where `self ≥ 0` (`-0` included), else `otherwise` (NaN too).
+    fn select(self, if_nonnegative: Self, otherwise: Self) -> Self;
 }
 
 macro_rules! float_scalar {
@@ -72,6 +74,14 @@ macro_rules! float_scalar {
             #[inline(always)]
             fn min(self, other: Self) -> Self {
                 <$t>::min(self, other)
+            }
+            #[inline(always)]
+            fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
+                if self >= 0.0 {
+                    if_nonnegative
+                } else {
+                    otherwise
+                }
             }
         }
     };
@@ -127,5 +137,9 @@ impl Scalar for wide::f32x8 {
     #[inline(always)]
     fn min(self, other: Self) -> Self {
         wide::f32x8::min(self, other)
+    }
+    #[inline(always)]
+    fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
+        self.simd_ge(wide::f32x8::ZERO).bitselect(if_nonnegative, otherwise)
     }
 }

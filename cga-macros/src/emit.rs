@@ -22,6 +22,7 @@ enum Function {
     Cos,
     Max,
     Min,
+    Select,
 }
 
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
@@ -36,6 +37,8 @@ enum Node {
     Call(Function, NodeId),
     /// A two-argument function (`max`, `min`).
     Call2(Function, NodeId, NodeId),
+    /// `select(c, a, b)`.
+    Call3(Function, NodeId, NodeId, NodeId),
 }
 
 impl Node {
@@ -44,6 +47,7 @@ impl Node {
             Node::Constant(_) | Node::Input(..) => Vec::new(),
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) | Node::Call2(_, a, b) => vec![a, b],
             Node::Neg(a) | Node::Call(_, a) => vec![a],
+            Node::Call3(_, a, b, c) => vec![a, b, c],
         }
     }
 }
@@ -194,6 +198,10 @@ impl Graph {
                     if matches!(atoms.definition(atom), Atom::Max(..)) { Function::Max } else { Function::Min };
                 let (a, b) = (self.polynomial(atoms, a), self.polynomial(atoms, b));
                 self.node(Node::Call2(function, a, b))
+            }
+            Atom::Select(c, a, b) => {
+                let (c, a, b) = (self.polynomial(atoms, c), self.polynomial(atoms, a), self.polynomial(atoms, b));
+                self.node(Node::Call3(Function::Select, c, a, b))
             }
             Atom::Cut(p) => self.polynomial(atoms, p),
         };
@@ -371,7 +379,9 @@ pub fn emit(expansion: &Expansion) -> Emitted {
             Node::Call(Function::Sqrt, _) => operations.square_roots += 1,
             Node::Call(Function::Sin | Function::Cos, _) => operations.trigonometric += 1,
             Node::Call(Function::Abs | Function::Signum, _) => operations.sign_functions += 1,
-            Node::Call(Function::Max | Function::Min, _) | Node::Call2(..) => operations.comparisons += 1,
+            Node::Call(Function::Max | Function::Min | Function::Select, _) | Node::Call2(..) | Node::Call3(..) => {
+                operations.comparisons += 1
+            }
             Node::Constant(_) | Node::Input(..) => {}
         }
     }
@@ -439,12 +449,20 @@ pub fn emit(expansion: &Expansion) -> Emitted {
                         let function = format_ident!("{}", format!("{function:?}").to_lowercase());
                         quote!(T::#function(#a, #b))
                     }
+                    Node::Call3(function, a, b, c) => {
+                        let (a, b, c) = (operand(a), operand(b), operand(c));
+                        let function = format_ident!("{}", format!("{function:?}").to_lowercase());
+                        quote!(T::#function(#a, #b, #c))
+                    }
                     Node::Constant(_) | Node::Input(..) => unreachable!("handled above"),
                 }
             }
         };
         let simple = matches!(graph.nodes[id], Node::Constant(_) | Node::Input(..));
-        if simple || (uses[id] <= 1 && !matches!(graph.nodes[id], Node::Call(..) | Node::Call2(..) | Node::Div(..))) {
+        if simple
+            || (uses[id] <= 1
+                && !matches!(graph.nodes[id], Node::Call(..) | Node::Call2(..) | Node::Call3(..) | Node::Div(..)))
+        {
             // Single-use nodes are inlined, parenthesised so precedence is explicit.
             names.insert(id, if simple { expression.clone() } else { quote!((#expression)) });
             bare.insert(id, expression);

@@ -75,7 +75,7 @@ pub fn up(coordinates: &[Polynomial], atoms: &Atoms) -> Multivector {
 }
 
 const FUNCTIONS: &str =
-    "dual, reverse, grade, scalar, up, down, cut, unit, sqrt, abs, signum, sin, cos, max, min, norm, inverse";
+    "dual, reverse, grade, scalar, up, down, cut, unit, sqrt, abs, signum, sin, cos, max, min, select, norm, inverse";
 
 /// Evaluates a parsed block.
 pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
@@ -327,6 +327,7 @@ impl Expander {
         let function = name.to_string();
         let arity = match function.as_str() {
             "grade" | "max" | "min" => 2,
+            "select" => 3,
             "unit" if arguments.len() == 2 => 2,
             "up" if arguments.len() == 1 => 1,
             "up" => 3,
@@ -396,6 +397,17 @@ impl Expander {
                     // Rust's `signum(0.0)` is 1.
                     Some(c) => Polynomial::constant(if c.is_negative() { Rational::ONE.neg() } else { Rational::ONE }),
                     None => Polynomial::atom(self.atoms.intern(Atom::Signum(s))),
+                })
+            }
+            "select" => {
+                let c = self.scalar_argument(&x, "the condition of `select`", argument)?;
+                let a = self.scalar_argument(&values[1], "`select`", &arguments[1])?;
+                let b = self.scalar_argument(&values[2], "`select`", &arguments[2])?;
+                Multivector::scalar(match c.as_constant() {
+                    Some(c) if c.is_negative() => b,
+                    Some(_) => a,
+                    None if a == b => a,
+                    None => Polynomial::atom(self.atoms.intern(Atom::Select(c, a, b))),
                 })
             }
             "max" | "min" => {

@@ -220,6 +220,8 @@ pub enum Atom {
     Cos(Polynomial),
     Max(Polynomial, Polynomial),
     Min(Polynomial, Polynomial),
+    /// `select(c, a, b)`: `a` where `c ≥ 0`, else `b`.
+    Select(Polynomial, Polynomial, Polynomial),
     /// A named temporary standing for a polynomial too large, or too often divided by, to
     /// inline (the design's "cut the expression graph").
     Cut(Polynomial),
@@ -412,7 +414,7 @@ impl Atoms {
                 let cos = Polynomial::atom(self.intern(Atom::Cos(p.clone())));
                 Some(Polynomial::constant(Rational::ONE).sub(&cos.mul(&cos, self)))
             }
-            Atom::Input { .. } | Atom::Cos(_) | Atom::Max(..) | Atom::Min(..) | Atom::Cut(_) => None,
+            Atom::Input { .. } | Atom::Cos(_) | Atom::Max(..) | Atom::Min(..) | Atom::Select(..) | Atom::Cut(_) => None,
         };
         let id = self.definitions.len() as AtomId;
         self.definitions.push(atom.clone());
@@ -438,7 +440,7 @@ impl Atoms {
         match self.definition(id) {
             Atom::Sqrt(_) | Atom::Abs(_) => true,
             Atom::Max(a, b) => a.is_nonnegative(self) || b.is_nonnegative(self),
-            Atom::Min(a, b) => a.is_nonnegative(self) && b.is_nonnegative(self),
+            Atom::Min(a, b) | Atom::Select(_, a, b) => a.is_nonnegative(self) && b.is_nonnegative(self),
             _ => false,
         }
     }

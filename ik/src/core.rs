@@ -64,15 +64,14 @@ cga_fn! {
         let l_se: Line = dual(e0 ^ pe ^ einf);
         let l_ew: Line = dual(pe ^ pw ^ einf);
         // cos θ4 as in the paper; sin θ4 from the same two directions, so the half angle
-        // comes from (1 + cos, sin) or (sin, 1 − cos), whichever is far from 0, instead of
+        // comes from (1 + cos, sin) or (sin, 1 − cos), whichever is far from 0 (select), instead of
         // the paper's √((1 ± c4)/2), which loses half the digits near a straight arm.
         // Named (cut), so the squares below are squares of numbers: expanded, (1 + c4)² would
         // cancel terms of size 1 and could even come out negative.
         let c4 = cut(-scalar(l_se << l_ew) / (l1 * l2));
         let s4 = cut(norm(p_e ^ w) / (l1 * l2));
-        let h4 = signum(c4);
-        let a4 = cut(0.5 * (1.0 + h4) * (1.0 + c4) + 0.5 * (1.0 - h4) * s4);
-        let b4 = cut(0.5 * (1.0 + h4) * s4 + 0.5 * (1.0 - h4) * (1.0 - c4));
+        let a4 = select(c4, 1.0 + c4, s4);
+        let b4 = select(c4, s4, 1.0 - c4);
         let qe: Rotor = (a4 + b4 * e32) / sqrt(a4 * a4 + b4 * b4);
 
         // ── Step 3: rotate until the elbow position matches ────────────────────────────
@@ -99,9 +98,8 @@ cga_fn! {
         let pi_xz2: Plane = q12_unnormalised * e2 * reverse(q12_unnormalised) / l_m_squared;
         let c3 = cut(-scalar(pi_yz2 << pi_swivel) / pi_norm);
         let s3 = cut(-scalar(pi_xz2 << pi_swivel) / pi_norm);
-        let h3 = signum(c3);
-        let a3 = cut(0.5 * (1.0 + h3) * (1.0 + c3) + 0.5 * (1.0 - h3) * s3);
-        let b3 = cut(0.5 * (1.0 + h3) * s3 + 0.5 * (1.0 - h3) * (1.0 - c3));
+        let a3 = select(c3, 1.0 + c3, s3);
+        let b3 = select(c3, s3, 1.0 - c3);
         let q3_unnormalised: Rotor = a3 + b3 * e21;
         let qs: Rotor = q12_unnormalised * q3_unnormalised / sqrt(l_m_squared * (a3 * a3 + b3 * b3));
         (qs, qe, p_e)

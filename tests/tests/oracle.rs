@@ -262,6 +262,23 @@ mod added_functions {
     }
 
     #[test]
+    fn select() {
+        check_unary::<Vector<f64>>(
+            |v| {
+                let (c, a, b) = (v.e1, v.e2, v.e3);
+                Multivector::scalar(cga! { select(c, a * a, b - a) })
+            },
+            |v| {
+                let (c, a, b) = (v.coefficients[1], v.coefficients[2], v.coefficients[4]);
+                Multivector::scalar(if c >= 0.0 { a * a } else { b - a })
+            },
+        );
+        // A constant condition picks its branch at compile time; -0 counts as non-negative.
+        let (a, b) = (1.0f64, 2.0);
+        assert_eq!(cga! { select(-0.0, a, b) + select(-1.0, a, b) }, 3.0);
+    }
+
+    #[test]
     fn cut_changes_no_value() {
         check_unary::<Circle<f64>>(
             |c| cga! { let c: Circle = c; let m: Multivector = cut(c * c) + c; m },
