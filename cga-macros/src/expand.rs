@@ -400,15 +400,24 @@ impl Expander {
                 })
             }
             "select" => {
+                // The condition is a scalar; the branches any values, chosen blade by blade.
                 let c = self.scalar_argument(&x, "the condition of `select`", argument)?;
-                let a = self.scalar_argument(&values[1], "`select`", &arguments[1])?;
-                let b = self.scalar_argument(&values[2], "`select`", &arguments[2])?;
-                Multivector::scalar(match c.as_constant() {
-                    Some(c) if c.is_negative() => b,
-                    Some(_) => a,
-                    None if a == b => a,
-                    None => Polynomial::atom(self.atoms.intern(Atom::Select(c, a, b))),
-                })
+                let (a, b) = (&values[1], &values[2]);
+                let masks: std::collections::BTreeSet<u8> = a.terms().chain(b.terms()).map(|(m, _)| m).collect();
+                let mut chosen = Vec::new();
+                for mask in masks {
+                    let (a, b) = (a.coefficient(mask), b.coefficient(mask));
+                    chosen.push((
+                        mask,
+                        match c.as_constant() {
+                            Some(c) if c.is_negative() => b,
+                            Some(_) => a,
+                            None if a == b => a,
+                            None => Polynomial::atom(self.atoms.intern(Atom::Select(c.clone(), a, b))),
+                        },
+                    ));
+                }
+                Multivector::from_terms(chosen)
             }
             "max" | "min" => {
                 let a = self.scalar_argument(&x, &format!("`{function}`"), argument)?;

@@ -78,17 +78,16 @@ cga_fn! {
         // The paper's middle line l_m = pi_e ^ pi_m vanishes quadratically as p_e → p_ze and
         // has no direction at p_e = −p_ze. The same line is the one through the origin and
         // the midpoint of p_ze and p_e; taking p_ze on the elbow's side of the xy-plane
-        // (σ = ±1, then turning by π about x when σ = −1) keeps |p_ze + p_e| ≥ √2·L1.
-        let sigma = signum(scalar(p_e << e3));
-        let p_ze = up(0.0, 0.0, sigma * l1);
+        // (±L1·Z by the sign of p_e·e3, then a turn by π about x below it) keeps |p_ze + p_e| ≥ √2·L1.
+        let elbow_z = scalar(p_e << e3);
+        let p_ze = up(0.0, 0.0, select(elbow_z, l1, -l1));
         let l_m: Line = dual(e0 ^ (p_ze + pe) ^ einf);
-        let flip: Rotor = 0.5 * (1.0 + sigma) + 0.5 * (1.0 - sigma) * e32;
-        // q12 = l_m / |l_m| · flip, with |l_m|² = |p_ze + p_e|² = 2 L1 (L1 + σ p_e·e3) (both
-        // points lie on the sphere of radius L1, and σ p_e·e3 ≥ 0: no cancellation). It is kept
-        // unnormalised: its sandwiches below need only |l_m|², and its square root is merged
-        // with q3's (√a·√b = √(ab)): one square root and one division fewer on the way to qs.
-        let l_m_squared = 2.0 * l1 * (l1 + sigma * scalar(p_e << e3));
-        let q12_unnormalised: Rotor = cut(l_m * flip);
+        // q12 = l_m / |l_m|, turned by π about x (· e32) below the xy-plane, with |l_m|² = |p_ze + p_e|²
+        // = 2 L1 (L1 + |p_e·e3|) (both points lie on the sphere of radius L1: no cancellation).
+        // It is kept unnormalised: its sandwiches below need only |l_m|², and its square root
+        // is merged with q3's (√a·√b = √(ab)): one square root and one division fewer.
+        let l_m_squared = 2.0 * l1 * (l1 + abs(elbow_z));
+        let q12_unnormalised: Rotor = cut(select(elbow_z, l_m, l_m * e32));
 
         // ── Step 4: the shoulder quaternion ────────────────────────────────────────────
         // pi_yz2 is the rotated yz-plane (normal q12 e1); the twist q3 about the upper arm

@@ -273,6 +273,15 @@ mod added_functions {
                 Multivector::scalar(if c >= 0.0 { a * a } else { b - a })
             },
         );
+        // Multivector branches are chosen blade by blade.
+        check(&|values| {
+            let (c, r) = (Circle::<f64>::sample(&values[..32]), Rotor::<f64>::sample(&values[32..]));
+            let s = c.e01;
+            let through: Multivector<f64> =
+                cga! { let c: Circle = c; let r: Rotor = r; let m: Multivector = select(s, c * r, r); m };
+            let (c, r) = (Multivector::from(c), Multivector::from(r));
+            (through, if s >= 0.0 { c * r } else { r })
+        });
         // A constant condition picks its branch at compile time; -0 counts as non-negative.
         let (a, b) = (1.0f64, 2.0);
         assert_eq!(cga! { select(-0.0, a, b) + select(-1.0, a, b) }, 3.0);
