@@ -68,10 +68,13 @@ cga_fn! {
         // the paper's √((1 ± c4)/2), which loses half the digits near a straight arm.
         // Named (cut), so the squares below are squares of numbers: expanded, (1 + c4)² would
         // cancel terms of size 1 and could even come out negative.
-        let c4 = cut(-scalar(l_se << l_ew) / (l1 * l2));
-        let s4 = cut(norm(p_e ^ w) / (l1 * l2));
-        let a4 = select(c4, 1.0 + c4, s4);
-        let b4 = select(c4, s4, 1.0 - c4);
+        // Both scaled by L1 L2 (c4 = L1 L2 cos θ4, s4 = L1 L2 sin θ4): the half angle's
+        // normalisation removes the common factor, so no division is needed.
+        let l1_l2 = l1 * l2;
+        let c4 = cut(-scalar(l_se << l_ew));
+        let s4 = cut(norm(p_e ^ w));
+        let a4 = select(c4, l1_l2 + c4, s4);
+        let b4 = select(c4, s4, l1_l2 - c4);
         let qe: Rotor = (a4 + b4 * e32) / sqrt(a4 * a4 + b4 * b4);
 
         // ── Step 3: rotate until the elbow position matches ────────────────────────────
@@ -93,12 +96,15 @@ cga_fn! {
         // pi_yz2 is the rotated yz-plane (normal q12 e1); the twist q3 about the upper arm
         // turns it onto the swivel plane. Its cosine and sine come from the rotated x and
         // y normals, so no _sign = 0/0 arises when the wrist lies on pi_yz2.
-        let pi_yz2: Plane = q12_unnormalised * e1 * reverse(q12_unnormalised) / l_m_squared;
-        let pi_xz2: Plane = q12_unnormalised * e2 * reverse(q12_unnormalised) / l_m_squared;
-        let c3 = cut(-scalar(pi_yz2 << pi_swivel) / pi_norm);
-        let s3 = cut(-scalar(pi_xz2 << pi_swivel) / pi_norm);
-        let a3 = select(c3, 1.0 + c3, s3);
-        let b3 = select(c3, s3, 1.0 - c3);
+        // As for qe, cos and sin keep a common factor, |l_m|² |pi_swivel|, that q3's
+        // normalisation removes.
+        let pi_yz2: Plane = q12_unnormalised * e1 * reverse(q12_unnormalised);
+        let pi_xz2: Plane = q12_unnormalised * e2 * reverse(q12_unnormalised);
+        let scale3 = l_m_squared * pi_norm;
+        let c3 = cut(-scalar(pi_yz2 << pi_swivel));
+        let s3 = cut(-scalar(pi_xz2 << pi_swivel));
+        let a3 = select(c3, scale3 + c3, s3);
+        let b3 = select(c3, s3, scale3 - c3);
         let q3_unnormalised: Rotor = a3 + b3 * e21;
         let qs: Rotor = q12_unnormalised * q3_unnormalised / sqrt(l_m_squared * (a3 * a3 + b3 * b3));
         (qs, qe, p_e)

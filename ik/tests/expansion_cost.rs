@@ -5,9 +5,9 @@
 fn the_solver_block_costs_no_more_than_today() {
     let ops = ik::EXPANSION.operations;
     println!("{}", ops);
-    assert!(ops.multiplications <= 101, "{ops}");
+    assert!(ops.multiplications <= 97, "{ops}");
     assert!(ops.additions <= 47, "{ops}");
-    assert!(ops.divisions <= 7, "{ops}");
+    assert!(ops.divisions <= 4, "{ops}");
     assert!(ops.square_roots <= 5, "{ops}");
     assert!(ops.trigonometric <= 2, "one sin/cos pair: {ops}");
     assert!(ops.sign_functions <= 1 && ops.comparisons <= 10, "{ops}");
