@@ -257,14 +257,17 @@ impl Expander {
     /// `p` as `c · t` with `t` a named temporary for `p / c`. The scale is pulled out so that
     /// `p`, `−p` and `2p` share one temporary and still cancel against each other.
     fn cut(&mut self, p: &Polynomial) -> Polynomial {
-        let Some((_, scale)) = p.terms().next() else {
-            return Polynomial::zero();
-        };
-        let Some(inverse) = scale.recip() else {
-            return p.clone();
-        };
-        let atom = self.atoms.intern(Atom::Cut(p.scale(inverse)));
-        Polynomial::atom(atom).scale(scale)
+        match self.scaled_temporary(p) {
+            Some((atom, scale)) => Polynomial::atom(atom).scale(scale),
+            None => p.clone(),
+        }
+    }
+
+    /// The `(t, c)` of [`Self::cut`]; `None` for the zero polynomial.
+    fn scaled_temporary(&mut self, p: &Polynomial) -> Option<(AtomId, Rational)> {
+        let (_, scale) = p.terms().next()?;
+        let inverse = scale.recip()?;
+        Some((self.atoms.intern(Atom::Cut(p.scale(inverse))), scale))
     }
 
     fn product(&mut self, left: Multivector, right: Multivector, kind: Product) -> Multivector {
@@ -311,13 +314,8 @@ impl Expander {
             Some(inverse) => inverse,
             None => {
                 // divisor = c · t, so 1/divisor = t⁻¹ / c.
-                let cut = self.cut(&divisor);
-                let Some((monomial, scale)) = cut.as_single_term() else {
-                    return Some(value.scale(&cut, &self.atoms));
-                };
-                let inverse = scale.recip()?;
-                let atom = monomial.first().map_or(0, |&(a, _)| a);
-                Polynomial::term(vec![(atom, -1)], inverse)
+                let (atom, scale) = self.scaled_temporary(&divisor)?;
+                Polynomial::term(vec![(atom, -1)], scale.recip()?)
             }
         };
         Some(value.scale(&inverse, &self.atoms))
