@@ -268,22 +268,8 @@ impl Graph {
             let factor = self.constant(*c);
             return self.mul(factor, product);
         }
-        let mut common = terms[0].0.clone();
-        common.retain(|v, e| {
-            *e = terms.iter().map(|(m, _)| m.get(v).copied().unwrap_or(0)).min().unwrap_or(0);
-            *e > 0
-        });
+        let common = divide_out_common_monomial(&mut terms);
         if !common.is_empty() {
-            for (monomial, _) in &mut terms {
-                for (v, e) in &common {
-                    let remaining = monomial.get(v).copied().unwrap_or(0) - e;
-                    if remaining == 0 {
-                        monomial.remove(v);
-                    } else {
-                        monomial.insert(*v, remaining);
-                    }
-                }
-            }
             let factor = self.monomial(atoms, &common);
             let inner = self.factored(atoms, terms);
             return self.mul(factor, inner);
@@ -297,17 +283,21 @@ impl Graph {
         let best = occurrences.iter().max_by_key(|&(v, n)| (*n, std::cmp::Reverse(*v))).map(|(v, n)| (*v, *n));
         match best {
             Some((variable, count)) if count >= 2 => {
-                let (mut with, without): (Vec<Term>, Vec<Term>) =
+                let (mut with, mut without): (Vec<Term>, Vec<Term>) =
                     terms.into_iter().partition(|(m, _)| m.contains_key(&variable));
-                for (monomial, _) in &mut with {
-                    let e = monomial.get(&variable).copied().unwrap_or(1);
-                    if e <= 1 {
-                        monomial.remove(&variable);
-                    } else {
-                        monomial.insert(variable, e - 1);
-                    }
+                // with = g · A, g the monomial all its terms share (the variable and more):
+                // g is one product, so sums with the same factor share it (a common scale).
+                let factor_monomial = divide_out_common_monomial(&mut with);
+                let mut factor = self.monomial(atoms, &factor_monomial);
+                // without = c · h · A as well: (variable · g + c · h) · A.
+                let rest_monomial = divide_out_common_monomial(&mut without);
+                if let Some(ratio) = proportional(&without, &with) {
+                    let rest = self.factored(atoms, vec![(rest_monomial, ratio)]);
+                    factor = self.add(factor, rest);
+                    let inner = self.factored(atoms, with);
+                    return self.mul(factor, inner);
                 }
-                let factor = self.variable(atoms, variable);
+                restore_common_monomial(&mut without, &rest_monomial);
                 let inner = self.factored(atoms, with);
                 let product = self.mul(factor, inner);
                 let rest = self.factored(atoms, without);
@@ -323,6 +313,54 @@ impl Graph {
             }
         }
     }
+}
+
+/// Divides every term by the monomial they all share and returns it.
+fn divide_out_common_monomial(terms: &mut [Term]) -> BTreeMap<Variable, u32> {
+    let Some(first) = terms.first() else {
+        return BTreeMap::new();
+    };
+    let mut common = first.0.clone();
+    common.retain(|v, e| {
+        *e = terms.iter().map(|(m, _)| m.get(v).copied().unwrap_or(0)).min().unwrap_or(0);
+        *e > 0
+    });
+    for (monomial, _) in terms.iter_mut() {
+        for (v, e) in &common {
+            let remaining = monomial[v] - e;
+            if remaining == 0 {
+                monomial.remove(v);
+            } else {
+                monomial.insert(*v, remaining);
+            }
+        }
+    }
+    common
+}
+
+/// Multiplies every term by `common` (undoes [`divide_out_common_monomial`]).
+fn restore_common_monomial(terms: &mut [Term], common: &BTreeMap<Variable, u32>) {
+    for (monomial, _) in terms.iter_mut() {
+        for (v, e) in common {
+            *monomial.entry(*v).or_default() += e;
+        }
+    }
+}
+
+/// `c` when `a = c · b` (the same monomials, proportional coefficients).
+fn proportional(a: &[Term], b: &[Term]) -> Option<Rational> {
+    if a.is_empty() || a.len() != b.len() {
+        return None;
+    }
+    let sorted = |terms: &[Term]| {
+        let mut terms = terms.to_vec();
+        terms.sort_by(|x, y| x.0.cmp(&y.0));
+        terms
+    };
+    let (a, b) = (sorted(a), sorted(b));
+    let ratio = a[0].1.mul(b[0].1.recip()?);
+    let same = a.iter().zip(&b).all(|((ma, ca), (mb, cb))| ma == mb && *ca == cb.mul(ratio));
+    (same && !ratio.is_overflow()).then_some(ratio)
 }
 
 /// The generated code of a block.

@@ -68,6 +68,46 @@ fn common_subexpressions_are_computed_once() {
 }
 
 #[test]
+fn sums_sharing_a_factor_are_factored() {
+    // a c + a d + b c + b d = (a + b)(c + d): one product, not four.
+    let product = cga_expansion! { a * c + a * d + b * c + b * d };
+    assert_eq!((product.operations.multiplications, product.operations.additions), (1, 2), "{}", product.source);
+    // A scale common to several sums is one product: √x/y appears in all three coordinates.
+    let scaled = cga_expansion! {
+        let k = sqrt(x) / y;
+        let v: Vector = k * (a * e1 + b * e2 + c * e3) + e1;
+        v
+    };
+    assert_eq!(scaled.operations.multiplications, 4, "{}", scaled.source);
+}
+
+#[test]
+fn a_rotor_sandwich_costs_the_whole_angle_not_products_of_half_angles() {
+    // cos²(a/2) − sin²(a/2) = cos a and 2 sin(a/2) cos(a/2) = sin a, found by the macro.
+    let turn = cga_expansion! {
+        let q: Rotor = cos(0.5 * a) + sin(0.5 * a) * e12;
+        let v: Vector = q * (x * e1 + y * e2) * reverse(q);
+        v
+    };
+    assert!(turn.source.contains("T::cos(a)") && turn.source.contains("T::sin(a)"), "{}", turn.source);
+    assert!(!turn.source.contains("0.5"), "a half angle is left:\n{}", turn.source);
+    // (x cos a ± y sin a, …): four products and two sums.
+    assert_eq!((turn.operations.multiplications, turn.operations.additions), (4, 2), "{}", turn.source);
+    // The same rotation as glam's (cga's e12 rotor turns e1 towards −e2: its angle is −a).
+    let (a, x, y) = (0.7f64, 0.3, -1.1);
+    let turned: cga_core::Vector<f64> = cga! {
+        let q: Rotor = cos(0.5 * a) + sin(0.5 * a) * e12;
+        let v: Vector = q * (x * e1 + y * e2) * reverse(q);
+        v
+    };
+    let expected = glam::DQuat::from_rotation_z(-a) * glam::DVec3::new(x, y, 0.0);
+    assert!((turned.e1 - expected.x).abs() < 1e-15 && (turned.e2 - expected.y).abs() < 1e-15, "{turned:?}");
+    // A whole angle's square stays a square: cos² a is not rewritten into cos 2a (a second call).
+    let square = cga_expansion! { cos(a) * cos(a) };
+    assert_eq!(square.source, "let t0 = T::cos(a);\nt0 * t0");
+}
+
+#[test]
 fn the_elbow_circle_matches_the_papers_maple_output() {
     // C_e = 0.5(1−L1²)(pwx e15 + pwy e25 + pwz e35) − 0.5(1+L1²)(pwx e14 + pwy e24 + pwz e34)
     //       + 0.5 e45 (pwx² + pwy² + pwz² + L1² − L2²)          (paper, end of section 2)
