@@ -56,6 +56,10 @@ impl Rational {
         self.num == 0 && self.den != 0
     }
 
+    pub fn is_integer(self) -> bool {
+        self.den == 1
+    }
+
     pub fn is_one(self) -> bool {
         self == Rational::ONE
     }
@@ -351,6 +355,14 @@ impl Polynomial {
         product
     }
 
+    /// `2·self` when `self` is a half angle: some coefficient is not an integer, but all
+    /// of `2·self`'s are (`x/2`, `(a + b)/2`).
+    pub fn half_angle_double(&self) -> Option<Polynomial> {
+        let double = self.scale(Rational::integer(2));
+        let integer = |p: &Polynomial| p.terms().all(|(_, c)| c.is_integer());
+        (!integer(self) && integer(&double)).then_some(double)
+    }
+
     /// `1 / self` when that is again a polynomial (a single term); `None` otherwise.
     pub fn single_term_recip(&self) -> Option<Polynomial> {
         let (monomial, coefficient) = self.as_single_term()?;
@@ -394,6 +406,8 @@ pub struct Atoms {
     index: HashMap<Atom, AtomId>,
     /// `atom² = square[atom]`, where known.
     square: Vec<Option<Polynomial>>,
+    /// `a · b = value` for two different atoms (`sin(x/2) cos(x/2) = sin(x)/2`).
+    products: Vec<(AtomId, AtomId, Polynomial)>,
 }
 
 impl Atoms {
@@ -406,20 +420,42 @@ impl Atoms {
         if let Some(&id) = self.index.get(&atom) {
             return id;
         }
+        // Half angles (a rotor's) are reduced to the whole angle: cos²(x/2) = (1 + cos x)/2,
+        // sin²(x/2) = (1 − cos x)/2, sin(x/2) cos(x/2) = sin(x)/2. A sandwich then costs
+        // sin x and cos x instead of products of half-angle ones.
+        let half = Rational::new(1, 2);
+        let one = Polynomial::constant(Rational::ONE);
+        let mut product = None;
         let square = match &atom {
             Atom::Sqrt(p) => Some(p.clone()),
             Atom::Abs(p) => Some(p.mul(p, self)),
-            Atom::Signum(_) => Some(Polynomial::constant(Rational::ONE)),
-            Atom::Sin(p) => {
-                let cos = Polynomial::atom(self.intern(Atom::Cos(p.clone())));
-                Some(Polynomial::constant(Rational::ONE).sub(&cos.mul(&cos, self)))
-            }
-            Atom::Input { .. } | Atom::Cos(_) | Atom::Max(..) | Atom::Min(..) | Atom::Select(..) | Atom::Cut(_) => None,
+            Atom::Signum(_) => Some(one),
+            Atom::Sin(p) => match p.half_angle_double() {
+                Some(double) => {
+                    let cos = self.intern(Atom::Cos(p.clone()));
+                    let sin_double = Polynomial::atom(self.intern(Atom::Sin(double.clone())));
+                    product = Some((cos, sin_double.scale(half)));
+                    let cos_double = Polynomial::atom(self.intern(Atom::Cos(double)));
+                    Some(one.sub(&cos_double).scale(half))
+                }
+                None => {
+                    let cos = Polynomial::atom(self.intern(Atom::Cos(p.clone())));
+                    Some(one.sub(&cos.mul(&cos, self)))
+                }
+            },
+            Atom::Cos(p) => p.half_angle_double().map(|double| {
+                let cos_double = Polynomial::atom(self.intern(Atom::Cos(double)));
+                one.add(&cos_double).scale(half)
+            }),
+            Atom::Input { .. } | Atom::Max(..) | Atom::Min(..) | Atom::Select(..) | Atom::Cut(_) => None,
         };
         let id = self.definitions.len() as AtomId;
         self.definitions.push(atom.clone());
         self.index.insert(atom, id);
         self.square.push(square);
+        if let Some((other, value)) = product {
+            self.products.push((other, id, value));
+        }
         id
     }
 
@@ -472,6 +508,17 @@ impl Atoms {
             let rest = self.reduce(rest, coefficient);
             return rest.mul(&factor, self);
         }
+        for (a, b, value) in &self.products {
+            let position = |atom: AtomId| monomial.iter().position(|&(x, e)| x == atom && e >= 1);
+            let (Some(i), Some(j)) = (position(*a), position(*b)) else {
+                continue;
+            };
+            let mut rest = monomial.clone();
+            rest[i].1 -= 1;
+            rest[j].1 -= 1;
+            rest.retain(|&(_, e)| e != 0);
+            return self.reduce(rest, coefficient).mul(value, self);
+        }
         Polynomial::term(monomial, coefficient)
     }
 }
@@ -498,6 +545,24 @@ mod tests {
         assert!(product.is_overflow());
         assert!(product.add(Rational::ONE).is_overflow());
         assert!(!product.is_zero());
+    }
+
+    #[test]
+    fn half_angles_reduce_to_the_whole_angle_and_only_they() {
+        let mut atoms = Atoms::default();
+        let x = Polynomial::atom(atoms.intern(Atom::Input { param: 0, access: Access::Whole }));
+        let y = Polynomial::atom(atoms.intern(Atom::Input { param: 1, access: Access::Whole }));
+        let half = x.add(&y).scale(Rational::new(1, 2));
+        assert_eq!(half.half_angle_double(), Some(x.add(&y)));
+        assert_eq!(x.half_angle_double(), None);
+        assert_eq!(x.scale(Rational::new(1, 3)).half_angle_double(), None);
+        let sin = Polynomial::atom(atoms.intern(Atom::Sin(half.clone())));
+        let cos = Polynomial::atom(atoms.intern(Atom::Cos(half)));
+        let whole = |atoms: &mut Atoms, atom| Polynomial::atom(atoms.intern(atom));
+        let (sin_whole, cos_whole) = (whole(&mut atoms, Atom::Sin(x.add(&y))), whole(&mut atoms, Atom::Cos(x.add(&y))));
+        assert_eq!(sin.mul(&cos, &atoms), sin_whole.scale(Rational::new(1, 2)));
+        assert_eq!(cos.mul(&cos, &atoms).sub(&sin.mul(&sin, &atoms)), cos_whole);
+        assert_eq!(cos.mul(&cos, &atoms).add(&sin.mul(&sin, &atoms)), Polynomial::constant(Rational::ONE));
     }
 
     #[test]
