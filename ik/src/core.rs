@@ -61,18 +61,20 @@ cga_fn! {
         let pe = up(p_e);
 
         // ── Step 2: the elbow quaternion ───────────────────────────────────────────────
-        let l_se: Line = dual(e0 ^ pe ^ einf);
-        let l_ew: Line = dual(pe ^ pw ^ einf);
-        // cos θ4 as in the paper; sin θ4 from the same two directions, so the half angle
-        // comes from (1 + cos, sin) or (sin, 1 − cos), whichever is far from 0 (select), instead of
-        // the paper's √((1 ± c4)/2), which loses half the digits near a straight arm.
-        // Named (cut), so the squares below are squares of numbers: expanded, (1 + c4)² would
-        // cancel terms of size 1 and could even come out negative.
-        // Both scaled by L1 L2 (c4 = L1 L2 cos θ4, s4 = L1 L2 sin θ4): the half angle's
-        // normalisation removes the common factor, so no division is needed.
+        // The paper takes cos θ4 from the lines l_se = dual(e0 ∧ pe ∧ einf) and
+        // l_ew = dual(pe ∧ pw ∧ einf): −(l_se ⌋ l_ew) = p_e·(w − p_e) = p_e·w − L1². The swivel
+        // offset of p_e is ⟂ w, so p_e·w = centre·w (the law of cosines), and
+        // |p_e ∧ w| = |offset| |w| (the law of sines). p_e is a named cut, so the macro cannot
+        // see either; written so, they cost 2 multiplications instead of 13 and a square root.
+        // Both are scaled by L1 L2 (c4 = L1 L2 cos θ4, s4 = L1 L2 sin θ4): the half angle's
+        // normalisation removes the common factor, so no division is needed. The half angle
+        // comes from (1 + cos, sin) or (sin, 1 − cos), whichever is far from 0 (select),
+        // instead of the paper's √((1 ± c4)/2), which loses half the digits near a straight arm.
         let l1_l2 = l1 * l2;
-        let c4 = cut(-scalar(l_se << l_ew));
-        let s4 = cut(norm(p_e ^ w));
+        // Named (cut), so the squares below are squares of numbers: expanded, (L1 L2 + c4)²
+        // would cancel terms of size L1² L2².
+        let c4 = cut(scalar(centre << w) - l1 * l1);
+        let s4 = sqrt(radius_squared) * d;
         let a4 = select(c4, l1_l2 + c4, s4);
         let b4 = select(c4, s4, l1_l2 - c4);
         let qe: Rotor = (a4 + b4 * e32) / sqrt(a4 * a4 + b4 * b4);
@@ -85,12 +87,14 @@ cga_fn! {
         let elbow_z = scalar(p_e << e3);
         let p_ze = up(0.0, 0.0, select(elbow_z, l1, -l1));
         let l_m: Line = dual(e0 ^ (p_ze + pe) ^ einf);
-        // q12 = l_m / |l_m|, turned by π about x (· e32) below the xy-plane, with |l_m|² = |p_ze + p_e|²
-        // = 2 L1 (L1 + |p_e·e3|) (both points lie on the sphere of radius L1: no cancellation).
-        // It is kept unnormalised: its sandwiches below need only |l_m|², and its square root
-        // is merged with q3's (√a·√b = √(ab)): one square root and one division fewer.
-        let l_m_squared = 2.0 * l1 * (l1 + abs(elbow_z));
+        // q12 = l_m / |l_m|, turned by π about x (· e32) below the xy-plane. It is kept
+        // unnormalised: its sandwiches below need only |l_m|², and its square root is merged
+        // with q3's (√a·√b = √(ab)): one square root and one division fewer. |l_m|² is the sum
+        // of the squares of q12's named coefficients (no cancellation; those squares are in
+        // the sandwiches already), not 2 L1 (L1 + |p_e·e3|): that holds only as far as
+        // |p_e| = L1, which rounding keeps to 1e-3 for an arm with L2 = 1e4 L1 in f32.
         let q12_unnormalised: Rotor = cut(select(elbow_z, l_m, l_m * e32));
+        let l_m_squared = scalar(q12_unnormalised * reverse(q12_unnormalised));
 
         // ── Step 4: the shoulder quaternion ────────────────────────────────────────────
         // pi_yz2 is the rotated yz-plane (normal q12 e1); the twist q3 about the upper arm

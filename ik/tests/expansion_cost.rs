@@ -3,14 +3,16 @@
 
 #[test]
 fn the_solver_block_costs_no_more_than_today() {
+    // Full symbolic simplification of the paper's algorithm (the design notes): 82 mul,
+    // 42 add, 5 div, 7 sqrt, one sin/cos pair. Today's bounds are below every one of them.
     let ops = ik::EXPANSION.operations;
     println!("{}", ops);
-    assert!(ops.multiplications <= 97, "{ops}");
-    assert!(ops.additions <= 47, "{ops}");
+    assert!(ops.multiplications <= 67, "{ops}");
+    assert!(ops.additions <= 39, "{ops}");
     assert!(ops.divisions <= 4, "{ops}");
-    assert!(ops.square_roots <= 5, "{ops}");
+    assert!(ops.square_roots <= 4, "{ops}");
     assert!(ops.trigonometric <= 2, "one sin/cos pair: {ops}");
-    assert!(ops.sign_functions <= 1 && ops.comparisons <= 10, "{ops}");
+    assert!(ops.sign_functions == 0 && ops.comparisons <= 10, "{ops}");
 }
 
 #[test]
