@@ -61,10 +61,10 @@ impl Arm {
             poses.len()
         );
         let (min, max) = self.reach();
-        // Half the tolerance: a lane near its edge is left to `check`, so the batch accepts
-        // exactly what `solve` accepts.
-        let slack = 0.5 * Self::TOLERANCE * max;
-        let (inside, outside) = (f32x8::splat((min - slack).max(0.0).powi(2)), f32x8::splat((max + slack).powi(2)));
+        // As `solve`: a lane near the shell's edge (or whose |pw|² under- or overflows) is
+        // left to `check`, so the batch accepts exactly what `solve` accepts.
+        let (inside, outside) = self.certainly_reachable();
+        let (inside, outside) = (f32x8::splat(inside), f32x8::splat(outside));
         // Every target is checked before anything is written: eight at a time, and by `check`
         // itself (exactly as `solve`) for a chunk with a lane that the fast test doubts.
         for (chunk, (targets, swivels)) in targets.chunks(LANES).zip(swivels.chunks(LANES)).enumerate() {
@@ -86,25 +86,26 @@ impl Arm {
         {
             let [x, y, z, swivel] = gather(targets, swivels, padding, 0.0);
             let (x, y, z) = (x * inverse_scale, y * inverse_scale, z * inverse_scale);
-            // As `kernel_inputs`, lane-wise: a wrist at the shoulder is the limit along +Z, and
+            // As `solve_reachable`, lane-wise: a wrist at the shoulder is the limit along +Z, and
             // a target on the Z axis is turned by a quarter turn about +X (+Y onto +Z).
             let tiny = f32x8::splat(ZERO_WRIST);
-            let at_shoulder = (x * x + y * y + z * z).simd_lt(tiny * tiny);
-            let (x, y, z) = (
-                at_shoulder.bitselect(f32x8::ZERO, x),
-                at_shoulder.bitselect(f32x8::ZERO, y),
-                at_shoulder.bitselect(tiny, z),
-            );
-            let turned = x.abs().max(y.abs()).simd_le(f32x8::splat(AXIS) * (x * x + y * y + z * z).sqrt());
-            let (y, z) = (turned.bitselect(-z, y), turned.bitselect(y, z));
             let d = (x * x + y * y + z * z).sqrt();
+            let at_shoulder = d.simd_lt(tiny);
             let inverse_d = f32x8::ONE / d;
-            let (qs, qe, _) = solve_arm(d, x * inverse_d, y * inverse_d, z * inverse_d, l1, l2, delta, swivel);
-            // Back to quaternions (i = e3∧e2, j = e1∧e3, k = e2∧e1), the turn undone, unit, w ≥ 0.
+            let (d, x, y, z) = (
+                at_shoulder.bitselect(tiny, d),
+                at_shoulder.bitselect(f32x8::ZERO, x * inverse_d),
+                at_shoulder.bitselect(f32x8::ZERO, y * inverse_d),
+                at_shoulder.bitselect(f32x8::ONE, z * inverse_d),
+            );
+            let turned = x.abs().max(y.abs()).simd_le(f32x8::splat(AXIS));
+            let (y, z) = (turned.bitselect(-z, y), turned.bitselect(y, z));
+            let (qs, qe, _) = solve_arm(d, x, y, z, l1, l2, delta, swivel);
+            // Back to quaternions (i = e3∧e2, j = e1∧e3, k = e2∧e1), the turn undone, w ≥ 0;
+            // the kernel's rotors are unit up to rounding and qe's scalar is ≥ 0.
             let shoulder = [-qs.e23, -qs.e31, -qs.e12, qs.scalar];
-            let shoulder = untwist(shoulder, turned);
-            let shoulder = canonical(shoulder).map(f32x8::to_array);
-            let elbow = canonical([-qe.e23, -qe.e31, -qe.e12, qe.scalar]).map(f32x8::to_array);
+            let shoulder = positive(untwist(shoulder, turned)).map(f32x8::to_array);
+            let elbow = [-qe.e23, -qe.e31, -qe.e12, qe.scalar].map(f32x8::to_array);
             for (lane, pose) in poses.iter_mut().enumerate() {
                 let quat = |q: &[[f32; LANES]; 4]| Quat::from_xyzw(q[0][lane], q[1][lane], q[2][lane], q[3][lane]);
                 *pose = ArmPose { shoulder: quat(&shoulder), elbow: quat(&elbow) };
@@ -143,9 +144,8 @@ fn untwist([x, y, z, w]: [f32x8; 4], turned: f32x8) -> [f32x8; 4] {
     ]
 }
 
-/// Unit length with `w ≥ 0`, lane-wise.
-fn canonical([x, y, z, w]: [f32x8; 4]) -> [f32x8; 4] {
-    let length = (x * x + y * y + z * z + w * w).sqrt();
-    let sign = w.simd_lt(f32x8::ZERO).bitselect(f32x8::splat(-1.0), f32x8::ONE) / length;
-    [x * sign, y * sign, z * sign, w * sign]
+/// The same rotation with `w ≥ 0`, lane-wise.
+fn positive([x, y, z, w]: [f32x8; 4]) -> [f32x8; 4] {
+    let negative = w.simd_lt(f32x8::ZERO);
+    [negative.bitselect(-x, x), negative.bitselect(-y, y), negative.bitselect(-z, z), negative.bitselect(-w, w)]
 }

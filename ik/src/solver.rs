@@ -5,17 +5,20 @@ use glam::{DQuat, DVec3, Quat, Vec3};
 use crate::core::solve_arm;
 use crate::IkError;
 
-/// What the `cga!` kernel takes: the target in units of `L1 + L2` as distance and direction.
-pub(crate) struct KernelInputs<T, V> {
-    pub d: T,
-    pub n: V,
+/// An arm's lengths as the `cga!` kernel takes them, in units of `L1 + L2`.
+#[derive(Clone, Copy, PartialEq)]
+pub(crate) struct UnitArm<T> {
     pub l1: T,
     pub l2: T,
+    /// `L1² − L2²`, factored so that it is exactly 0 for equal lengths.
     pub delta: T,
-    pub swivel: T,
-    /// The target is on the Z axis and was turned by `TURN` (+Y onto +Z), so that the
-    /// kernel's fixed `+Z` reference stands for the world's `+Y`; the shoulder is turned back.
-    pub turned: bool,
+    /// `1 / (L1 + L2)`, for the target.
+    pub inverse_scale: T,
+    /// Squared distances (unscaled) that are certainly within the tolerant shell: a finite
+    /// target with `inside ≤ |pw|² ≤ outside` needs no further check.
+    pub inside: T,
+    /// See `inside`.
+    pub outside: T,
 }
 
 macro_rules! arm_solver {
@@ -35,10 +38,18 @@ macro_rules! arm_solver {
         /// assert!((wrist - elbow).length() - 1.3 < 1e-5);
         /// # Ok::<(), ik::IkError>(())
         /// ```
-        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[derive(Clone, Copy, PartialEq)]
         pub struct $Arm {
             l1: $t,
             l2: $t,
+            /// What every solve needs of the lengths, in units of `L1 + L2`: computed once.
+            unit: UnitArm<$t>,
+        }
+
+        impl core::fmt::Debug for $Arm {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                f.debug_struct(stringify!($Arm)).field("l1", &self.l1).field("l2", &self.l2).finish()
+            }
         }
 
         /// The joint rotations of a solved arm: the shoulder's three degrees of freedom and
@@ -52,9 +63,9 @@ macro_rules! arm_solver {
         /// ```
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct $Pose {
-            /// The shoulder's rotation (unit, `w ≥ 0`).
+            /// The shoulder's rotation (unit up to rounding, `w ≥ 0`).
             pub shoulder: $Quat,
-            /// The elbow's rotation about the upper arm's local `+X` (unit, `w ≥ 0`).
+            /// The elbow's rotation about the upper arm's local `+X` (unit up to rounding, `w ≥ 0`).
             pub elbow: $Quat,
         }
 
@@ -92,11 +103,6 @@ macro_rules! arm_solver {
             $Quat::from_rotation_x(core::f64::consts::FRAC_PI_2 as $t)
         }
 
-        /// The kernel's shoulder in the world frame: turned back if the target was turned.
-        pub(crate) fn untwist(shoulder: $Quat, turned: bool) -> $Quat {
-            canonical(if turned { turn().conjugate() * shoulder } else { shoulder })
-        }
-
         /// A unit quaternion with `w ≥ 0` (the same rotation).
         pub(crate) fn canonical(q: $Quat) -> $Quat {
             let q = q.normalize();
@@ -104,6 +110,21 @@ macro_rules! arm_solver {
                 -q
             } else {
                 q
+            }
+        }
+
+        impl UnitArm<$t> {
+            fn new(l1: $t, l2: $t) -> Self {
+                let (min, max) = ((l1 - l2).abs(), l1 + l2);
+                // Half the tolerance, so rounding in |pw|² cannot accept what `check` rejects;
+                // a square that under- or overflows is left to `check` too.
+                let slack = 0.5 * $Arm::TOLERANCE * max;
+                let lower = min - slack;
+                let inside = if lower > 0.0 { (lower * lower).max(<$t>::MIN_POSITIVE) } else { 0.0 };
+                let outside = ((max + slack) * (max + slack)).min(<$t>::MAX);
+                let inverse_scale = 1.0 / max;
+                let (l1, l2) = (l1 * inverse_scale, l2 * inverse_scale);
+                UnitArm { l1, l2, delta: (l1 - l2) * (l1 + l2), inverse_scale, inside, outside }
             }
         }
 
@@ -144,7 +165,7 @@ macro_rules! arm_solver {
                 } else if l1.min(l2) < Self::MIN_RATIO * (l1 + l2) {
                     Err(IkError::DegenerateArm)
                 } else {
-                    Ok($Arm { l1, l2 })
+                    Ok($Arm { l1, l2, unit: UnitArm::new(l1, l2) })
                 }
             }
 
@@ -197,9 +218,21 @@ macro_rules! arm_solver {
             /// assert!(matches!(arm.solve(V::new(3.0, 0.0, 0.0), 0.0), Err(ik::IkError::Unreachable { .. })));
             /// # Ok::<(), ik::IkError>(())
             /// ```
+            #[inline]
             pub fn solve(&self, pw: $Vec3, swivel: $t) -> Result<$Pose, IkError> {
-                self.check(pw, swivel)?;
+                // NaN fails both comparisons and goes to `check`.
+                let squared = pw.length_squared();
+                if !(squared >= self.unit.inside && squared <= self.unit.outside && swivel.is_finite()) {
+                    self.check(pw, swivel)?;
+                }
                 Ok(self.solve_reachable(pw, swivel))
+            }
+
+            /// `(inside, outside)`: finite targets with `inside ≤ |pw|² ≤ outside` are certainly
+            /// accepted by [`Self::check`].
+            #[allow(dead_code)] // by the f32 batch only
+            pub(crate) fn certainly_reachable(&self) -> ($t, $t) {
+                (self.unit.inside, self.unit.outside)
             }
 
             /// Like [`Self::solve`], but a target out of reach is moved along its ray to the
@@ -253,26 +286,25 @@ macro_rules! arm_solver {
 
             /// The solver proper, for a finite target within the (tolerant) shell.
             fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
-                let k = self.kernel_inputs(pw, swivel);
-                let (qs, qe, _elbow) = solve_arm(k.d, k.n.x, k.n.y, k.n.z, k.l1, k.l2, k.delta, k.swivel);
-                $Pose { shoulder: untwist(qs.into(), k.turned), elbow: canonical(qe.into()) }
-            }
-
-            /// The inputs of the `cga!` kernel for a finite target within the shell.
-            pub(crate) fn kernel_inputs(&self, pw: $Vec3, swivel: $t) -> KernelInputs<$t, $Vec3> {
+                let UnitArm { l1, l2, delta, inverse_scale, .. } = self.unit;
                 // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
                 // square of the expansion far from overflow and underflow, whatever the units.
                 // (The same arithmetic as `solve_many`'s lanes, so both give the same poses.)
-                let inverse_scale = 1.0 / (self.l1 + self.l2);
-                let (l1, l2, pw) = (self.l1 * inverse_scale, self.l2 * inverse_scale, pw * inverse_scale);
+                let p = pw * inverse_scale;
+                let d = p.length();
                 // A wrist at the shoulder (reachable only when L1 = L2) has no direction: it is
-                // solved as the limit of targets approaching along +Z.
-                let tiny = ZERO_WRIST;
-                let pw = if pw.length_squared() < tiny * tiny { $Vec3::new(0.0, 0.0, tiny) } else { pw };
-                let turned = swivel_reference(pw) == $Vec3::Y;
-                // The quarter turn about +X, exactly: (x, y, z) → (x, −z, y).
-                let pw = if turned { $Vec3::new(pw.x, -pw.z, pw.y) } else { pw };
-                KernelInputs { d: pw.length(), n: pw.normalize(), l1, l2, delta: (l1 - l2) * (l1 + l2), swivel, turned }
+                // solved as the limit of targets approaching along +Z, which is on the Z axis.
+                let (d, n) = if d < ZERO_WRIST { (ZERO_WRIST, $Vec3::Z) } else { (d, p * (1.0 / d)) };
+                // On the Z axis the +Z swivel reference is undefined: the target is turned by a
+                // quarter turn about +X, exactly ((x, y, z) → (x, −z, y)), so the kernel's +Z
+                // stands for the world's +Y, and the shoulder is turned back.
+                let turned = n.x.abs().max(n.y.abs()) <= AXIS;
+                let n = if turned { $Vec3::new(n.x, -n.z, n.y) } else { n };
+                let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, swivel);
+                // The kernel's rotors are unit (up to rounding) and qe's scalar is ≥ 0.
+                let shoulder: $Quat = qs.into();
+                let shoulder = if turned { turn().conjugate() * shoulder } else { shoulder };
+                $Pose { shoulder: if shoulder.w < 0.0 { -shoulder } else { shoulder }, elbow: qe.into() }
             }
 
             /// Checks a target as [`Self::solve`] does: finite and within the (tolerant) shell.

@@ -64,3 +64,23 @@ fn a_bad_target_is_reported_with_its_index_and_nothing_is_written() {
     assert_eq!(error.to_string(), "target 1: an input of the solver is NaN or infinite");
     assert!(poses.iter().all(|p| *p == marker));
 }
+
+#[test]
+fn squares_that_overflow_or_underflow_are_checked_like_solve_does() {
+    // |pw|² overflows f32 for both targets; (L1 + L2)² does too. The far one is unreachable.
+    let huge = Arm::new(1e30, 1e30).unwrap();
+    let targets = [Vec3::new(1.5e30, 0.0, 0.0), Vec3::new(1e38, 0.0, 0.0)];
+    let mut poses = [ArmPose { shoulder: Quat::IDENTITY, elbow: Quat::IDENTITY }; 2];
+    let error = huge.solve_many(&targets, &[0.0; 2], &mut poses).unwrap_err();
+    assert!(matches!(error, ik::BatchError { index: 1, error: IkError::Unreachable { .. } }), "{error:?}");
+    assert_eq!(huge.solve(targets[1], 0.0).unwrap_err(), error.error);
+    huge.solve_many(&targets[..1], &[0.0], &mut poses[..1]).unwrap();
+    let (_, wrist) = huge.forward(&poses[0]);
+    assert!(((wrist - targets[0]) / 1e30).length() < 2e-5, "{wrist:?}");
+    // |pw|² and (L1 − L2)² underflow: the shoulder itself is out of reach, not accepted.
+    let tiny = Arm::new(1e-25, 3e-25).unwrap();
+    let error = tiny.solve_many(&[Vec3::ZERO], &[0.0], &mut poses[..1]).unwrap_err();
+    assert!(matches!(error.error, IkError::Unreachable { .. }), "{error:?}");
+    assert!(matches!(tiny.solve(Vec3::ZERO, 0.0), Err(IkError::Unreachable { .. })));
+    assert!(tiny.solve(Vec3::new(3e-25, 1e-25, 0.0), 0.5).is_ok());
+}
