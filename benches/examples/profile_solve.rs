@@ -2,7 +2,7 @@
 //! `valgrind --tool=callgrind` (instruction counts are stable on a shared machine, unlike
 //! timings): `cargo build --release -p benches --example profile_solve`, then
 //! `valgrind --tool=callgrind target/release/examples/profile_solve cga` (or `conventional`,
-//! `glam_by_hand`, `cga_batch`).
+//! `glam_by_hand`, `cga_batch`; `cga_f64`, `conventional_f64`, `glam_by_hand_f64` for the f64 ones).
 
 use std::hint::black_box;
 
@@ -17,6 +17,23 @@ fn main() {
         for _ in 0..100 {
             arm.solve_many(black_box(&targets), black_box(&swivels), &mut poses).unwrap();
             sum += poses[0].shoulder.w;
+        }
+        println!("{sum}");
+        return;
+    }
+    if let Some(which) = which.strip_suffix("_f64") {
+        let (targets, swivels) = benches::inputs_f64();
+        let arm = ik::DArm::new(1.4, 1.3).unwrap();
+        for _ in 0..100 {
+            for (&t, &s) in targets.iter().zip(&swivels) {
+                sum += match which {
+                    "cga" => arm.solve(black_box(t), black_box(s)).unwrap().shoulder.w,
+                    "conventional" => {
+                        benches::conventional::double::solve(1.4, 1.3, black_box(t), black_box(s)).shoulder.w
+                    }
+                    _ => benches::glam_by_hand::double::solve(1.4, 1.3, black_box(t), black_box(s)).0.w,
+                } as f32;
+            }
         }
         println!("{sum}");
         return;
