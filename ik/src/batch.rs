@@ -117,17 +117,21 @@ impl Arm {
 
 /// The lanes of a chunk: x, y, z and swivel; missing lanes get the padding target.
 fn gather(targets: &[Vec3], swivels: &[f32], padding: Vec3, padding_swivel: f32) -> [f32x8; 4] {
-    let mut lanes = [[0.0f32; LANES]; 4];
-    for lane in 0..LANES {
-        let (target, swivel) = match targets.get(lane) {
-            Some(&target) => (target, swivels[lane]),
-            None => (padding, padding_swivel),
-        };
-        for (column, value) in lanes.iter_mut().zip([target.x, target.y, target.z, swivel]) {
-            column[lane] = value;
-        }
+    // A full chunk is read as fixed-size arrays, which LLVM turns into loads and shuffles;
+    // lane-by-lane stores into a buffer read back as vectors would stall store forwarding.
+    if let (Ok(targets), Ok(swivels)) = (<&[Vec3; LANES]>::try_from(targets), <&[f32; LANES]>::try_from(swivels)) {
+        let column =
+            |coordinate: fn(&Vec3) -> f32| f32x8::from(core::array::from_fn(|lane| coordinate(&targets[lane])));
+        return [column(|t| t.x), column(|t| t.y), column(|t| t.z), f32x8::from(*swivels)];
     }
-    lanes.map(f32x8::from)
+    let target = |lane: usize| targets.get(lane).copied().unwrap_or(padding);
+    let swivel = |lane: usize| swivels.get(lane).copied().unwrap_or(padding_swivel);
+    [
+        f32x8::from(core::array::from_fn(|lane| target(lane).x)),
+        f32x8::from(core::array::from_fn(|lane| target(lane).y)),
+        f32x8::from(core::array::from_fn(|lane| target(lane).z)),
+        f32x8::from(core::array::from_fn(swivel)),
+    ]
 }
 
 /// `conj(turn) * q` in the lanes where `turned`; `turn` is a quarter turn about +X.
