@@ -17,7 +17,10 @@ macro_rules! solver_group {
     ($group:ident, $t:ident, $inputs:ident, $Arm:ident, $precision:ident $(, batch: $batch:expr)?) => {
         fn $group(c: &mut Criterion) {
             let (targets, swivels) = $inputs();
-            let (l1, l2) = (L1 as $t, L2 as $t);
+            // Run-time lengths for every implementation: as constants, the baselines' calls
+            // (inlined here) would fold L1², L1·L2, … at compile time, which `Arm` (built at
+            // run time, like any user's arm) cannot.
+            let (l1, l2) = black_box((L1 as $t, L2 as $t));
             let arm = $Arm::new(l1, l2).unwrap();
             let basis = dense_ga::Basis::<$t>::new();
             let mut group = c.benchmark_group(stringify!($group));

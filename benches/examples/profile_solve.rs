@@ -9,7 +9,9 @@ use std::hint::black_box;
 fn main() {
     let which = std::env::args().nth(1).unwrap_or_else(|| "cga".into());
     let (targets, swivels) = benches::inputs_f32();
-    let arm = ik::Arm::new(1.4, 1.3).unwrap();
+    // Run-time lengths, as in benches/ik.rs: constants would fold into the baselines.
+    let (l1, l2) = black_box((1.4f32, 1.3f32));
+    let arm = ik::Arm::new(l1, l2).unwrap();
     let mut sum = 0.0;
     if which == "cga_batch" {
         let mut poses =
@@ -23,15 +25,16 @@ fn main() {
     }
     if let Some(which) = which.strip_suffix("_f64") {
         let (targets, swivels) = benches::inputs_f64();
-        let arm = ik::DArm::new(1.4, 1.3).unwrap();
+        let (l1, l2) = black_box((1.4f64, 1.3f64));
+        let arm = ik::DArm::new(l1, l2).unwrap();
         for _ in 0..100 {
             for (&t, &s) in targets.iter().zip(&swivels) {
                 sum += match which {
                     "cga" => arm.solve(black_box(t), black_box(s)).unwrap().shoulder.w,
                     "conventional" => {
-                        benches::conventional::double::solve(1.4, 1.3, black_box(t), black_box(s)).shoulder.w
+                        benches::conventional::double::solve(l1, l2, black_box(t), black_box(s)).shoulder.w
                     }
-                    _ => benches::glam_by_hand::double::solve(1.4, 1.3, black_box(t), black_box(s)).0.w,
+                    _ => benches::glam_by_hand::double::solve(l1, l2, black_box(t), black_box(s)).0.w,
                 } as f32;
             }
         }
@@ -42,8 +45,8 @@ fn main() {
         for (&t, &s) in targets.iter().zip(&swivels) {
             sum += match which.as_str() {
                 "cga" => arm.solve(black_box(t), black_box(s)).unwrap().shoulder.w,
-                "conventional" => benches::conventional::single::solve(1.4, 1.3, black_box(t), black_box(s)).shoulder.w,
-                _ => benches::glam_by_hand::single::solve(1.4, 1.3, black_box(t), black_box(s)).0.w,
+                "conventional" => benches::conventional::single::solve(l1, l2, black_box(t), black_box(s)).shoulder.w,
+                _ => benches::glam_by_hand::single::solve(l1, l2, black_box(t), black_box(s)).0.w,
             };
         }
     }
