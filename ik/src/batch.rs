@@ -78,14 +78,14 @@ impl Arm {
                 }
             }
         }
-        let (inverse_scale, l1, l2) = (1.0 / (self.upper_arm() + self.forearm()), self.upper_arm(), self.forearm());
-        let (l1, l2) = (f32x8::splat(l1 * inverse_scale), f32x8::splat(l2 * inverse_scale));
-        let delta = (l1 - l2) * (l1 + l2);
+        let unit = self.unit();
+        let (l1, l2, delta) = (f32x8::splat(unit.l1), f32x8::splat(unit.l2), f32x8::splat(unit.delta));
+        let (prescale, inverse_scale) = (f32x8::splat(unit.prescale), f32x8::splat(unit.inverse_scale));
         let padding = Vec3::X * 0.5 * (min + max);
         for ((targets, swivels), poses) in targets.chunks(LANES).zip(swivels.chunks(LANES)).zip(poses.chunks_mut(LANES))
         {
             let [x, y, z, swivel] = gather(targets, swivels, padding, 0.0);
-            let (x, y, z) = (x * inverse_scale, y * inverse_scale, z * inverse_scale);
+            let (x, y, z) = (x * prescale * inverse_scale, y * prescale * inverse_scale, z * prescale * inverse_scale);
             // As `solve_reachable`, lane-wise: a wrist at the shoulder is the limit along +Z, and
             // a target on the Z axis is turned by a quarter turn about +X (+Y onto +Z).
             let tiny = f32x8::splat(ZERO_WRIST);

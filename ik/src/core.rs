@@ -39,9 +39,12 @@ cga_fn! {
         let pe2 = up(0.0, 0.0, 1.0);                         // swivel reference point: +Z
         let pi_swivel_0: Plane = dual(pe2 ^ up(n) ^ e0 ^ einf);
         let q_swivel: Rotor = cos(0.5 * swivel) + sin(0.5 * swivel) * l_sw;
-        let pi_swivel: Plane = cut(q_swivel * pi_swivel_0 * reverse(q_swivel));
         // The rotor keeps the plane's norm, |n × Z|: computed before the cut, it simplifies.
+        // The plane is made unit: |n × Z| is tiny near the Z axis, and every product below
+        // carrying it (the twist's cosine and sine, squared, times |l_m|²) would underflow in
+        // f32 for a short upper arm.
         let pi_norm = norm(pi_swivel_0);
+        let pi_swivel: Plane = cut(q_swivel * pi_swivel_0 * reverse(q_swivel) / pi_norm);
         // The paper splits the point pair dual(c_e ^ pi_swivel) with (√(PP·PP) − PP)/(einf⌋PP);
         // at full extension PP degenerates and that divides 0 by 0. The same point is the
         // circle's centre plus its radius along the swivel direction: the centre is where the
@@ -56,8 +59,8 @@ cga_fn! {
         // cut: the elbow's coordinates become named numbers (expanded symbolically, the later
         // products with p_e would cancel terms of size |pw|² against L2² in f32), and unit(…, l1)
         // keeps the fact that the elbow lies on the sphere of radius L1.
-        // |towards| = |pi_swivel| |l_sw| (normal ⟂ line, |l_sw| = 1) = pi_norm.
-        let p_e: Vector = unit(cut(centre + sqrt(radius_squared) / pi_norm * towards), l1);
+        // |towards| = |pi_swivel| |l_sw| = 1 (normal ⟂ line, both unit).
+        let p_e: Vector = unit(cut(centre + sqrt(radius_squared) * towards), l1);
         let pe = up(p_e);
 
         // ── Step 2: the elbow quaternion ───────────────────────────────────────────────
@@ -100,11 +103,11 @@ cga_fn! {
         // pi_yz2 is the rotated yz-plane (normal q12 e1); the twist q3 about the upper arm
         // turns it onto the swivel plane. Its cosine and sine come from the rotated x and
         // y normals, so no _sign = 0/0 arises when the wrist lies on pi_yz2.
-        // As for qe, cos and sin keep a common factor, |l_m|² |pi_swivel|, that q3's
+        // As for qe, cos and sin keep a common factor, |l_m|², that q3's
         // normalisation removes.
         let pi_yz2: Plane = q12_unnormalised * e1 * reverse(q12_unnormalised);
         let pi_xz2: Plane = q12_unnormalised * e2 * reverse(q12_unnormalised);
-        let scale3 = l_m_squared * pi_norm;
+        let scale3 = l_m_squared;
         let c3 = cut(-scalar(pi_yz2 << pi_swivel));
         let s3 = cut(-scalar(pi_xz2 << pi_swivel));
         let a3 = select(c3, scale3 + c3, s3);

@@ -12,8 +12,11 @@ pub(crate) struct UnitArm<T> {
     pub l2: T,
     /// `L1² − L2²`, factored so that it is exactly 0 for equal lengths.
     pub delta: T,
-    /// `1 / (L1 + L2)`, for the target.
+    /// `1 / (prescale · (L1 + L2))`: targets in units of `L1 + L2` are
+    /// `(pw · prescale) · inverse_scale`.
     pub inverse_scale: T,
+    /// 1, or a power of two for arms so short (subnormal) that `1 / (L1 + L2)` overflows.
+    pub prescale: T,
     /// Squared distances (unscaled) that are certainly within the tolerant shell: a finite
     /// target with `inside ≤ |pw|² ≤ outside` needs no further check.
     pub inside: T,
@@ -121,10 +124,13 @@ macro_rules! arm_solver {
                 let slack = 0.5 * $Arm::TOLERANCE * max;
                 let lower = min - slack;
                 let inside = if lower > 0.0 { (lower * lower).max(<$t>::MIN_POSITIVE) } else { 0.0 };
-                let outside = ((max + slack) * (max + slack)).min(<$t>::MAX);
-                let inverse_scale = 1.0 / max;
-                let (l1, l2) = (l1 * inverse_scale, l2 * inverse_scale);
-                UnitArm { l1, l2, delta: (l1 - l2) * (l1 + l2), inverse_scale, inside, outside }
+                let upper = (max + slack) * (max + slack);
+                // If even the upper bound's square underflows, a zero |pw|² says nothing.
+                let outside = if upper >= <$t>::MIN_POSITIVE { upper.min(<$t>::MAX) } else { -1.0 };
+                let prescale = if (1.0 / max).is_finite() { 1.0 } else { (2.0 as $t).powi(32) };
+                let inverse_scale = 1.0 / (max * prescale);
+                let (l1, l2) = (l1 * prescale * inverse_scale, l2 * prescale * inverse_scale);
+                UnitArm { l1, l2, delta: (l1 - l2) * (l1 + l2), inverse_scale, prescale, inside, outside }
             }
         }
 
@@ -235,6 +241,12 @@ macro_rules! arm_solver {
                 (self.unit.inside, self.unit.outside)
             }
 
+            /// The lengths in units of `L1 + L2`, and how targets are scaled to them.
+            #[allow(dead_code)] // by the f32 batch only
+            pub(crate) fn unit(&self) -> UnitArm<$t> {
+                self.unit
+            }
+
             /// Like [`Self::solve`], but a target out of reach is moved along its ray to the
             /// nearest reachable distance (IKAN's behaviour). Still an error: non-finite
             /// input, and `pw = 0` when `L1 ≠ L2` (the ray has no direction).
@@ -286,11 +298,11 @@ macro_rules! arm_solver {
 
             /// The solver proper, for a finite target within the (tolerant) shell.
             fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
-                let UnitArm { l1, l2, delta, inverse_scale, .. } = self.unit;
+                let UnitArm { l1, l2, delta, inverse_scale, prescale, .. } = self.unit;
                 // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
                 // square of the expansion far from overflow and underflow, whatever the units.
                 // (The same arithmetic as `solve_many`'s lanes, so both give the same poses.)
-                let p = pw * inverse_scale;
+                let p = if prescale == 1.0 { pw * inverse_scale } else { pw * prescale * inverse_scale };
                 let d = p.length();
                 // A wrist at the shoulder (reachable only when L1 = L2) has no direction: it is
                 // solved as the limit of targets approaching along +Z, which is on the Z axis.

@@ -83,4 +83,12 @@ fn squares_that_overflow_or_underflow_are_checked_like_solve_does() {
     assert!(matches!(error.error, IkError::Unreachable { .. }), "{error:?}");
     assert!(matches!(tiny.solve(Vec3::ZERO, 0.0), Err(IkError::Unreachable { .. })));
     assert!(tiny.solve(Vec3::new(3e-25, 1e-25, 0.0), 0.5).is_ok());
+    // Even (L1 + L2)² underflows: a target whose |pw|² underflows too may still be far out.
+    let tiniest = Arm::new(f32::MIN_POSITIVE, f32::MIN_POSITIVE).unwrap();
+    let far = Vec3::new(0.0, 0.0, 1e-30);
+    assert!(matches!(tiniest.solve(far, 0.0), Err(IkError::Unreachable { .. })));
+    let error = tiniest.solve_many(&[far], &[0.0], &mut poses[..1]).unwrap_err();
+    assert!(matches!(error.error, IkError::Unreachable { .. }), "{error:?}");
+    let pose = tiniest.solve(Vec3::new(0.0, 0.0, 2e-38), 0.0).unwrap();
+    assert!(pose.shoulder.is_normalized() && pose.elbow.is_normalized(), "{pose:?}");
 }
