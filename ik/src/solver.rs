@@ -298,11 +298,27 @@ macro_rules! arm_solver {
 
             /// The solver proper, for a finite target within the (tolerant) shell.
             fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
-                let UnitArm { l1, l2, delta, inverse_scale, prescale, .. } = self.unit;
                 // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
                 // square of the expansion far from overflow and underflow, whatever the units.
                 // (The same arithmetic as `solve_many`'s lanes, so both give the same poses.)
-                let p = if prescale == 1.0 { pw * inverse_scale } else { pw * prescale * inverse_scale };
+                let UnitArm { inverse_scale, prescale, .. } = self.unit;
+                let p = pw * inverse_scale;
+                let d = p.length();
+                let n = p * (1.0 / d);
+                // The rare cases leave by a branch, not by selects that every solve would wait for.
+                if prescale != 1.0 || d < ZERO_WRIST || (n.x.abs() <= AXIS && n.y.abs() <= AXIS) {
+                    return self.solve_rare(pw, swivel);
+                }
+                self.kernel(d, n, swivel, false)
+            }
+
+            /// [`Self::solve_reachable`] for an arm so short that `1 / (L1 + L2)` overflows, a
+            /// wrist at the shoulder, or a target on the Z axis.
+            #[cold]
+            #[inline(never)]
+            fn solve_rare(&self, pw: $Vec3, swivel: $t) -> $Pose {
+                let UnitArm { inverse_scale, prescale, .. } = self.unit;
+                let p = pw * prescale * inverse_scale;
                 let d = p.length();
                 // A wrist at the shoulder (reachable only when L1 = L2) has no direction: it is
                 // solved as the limit of targets approaching along +Z, which is on the Z axis.
@@ -310,8 +326,15 @@ macro_rules! arm_solver {
                 // On the Z axis the +Z swivel reference is undefined: the target is turned by a
                 // quarter turn about +X, exactly ((x, y, z) → (x, −z, y)), so the kernel's +Z
                 // stands for the world's +Y, and the shoulder is turned back.
-                let turned = n.x.abs().max(n.y.abs()) <= AXIS;
+                let turned = n.x.abs() <= AXIS && n.y.abs() <= AXIS;
                 let n = if turned { $Vec3::new(n.x, -n.z, n.y) } else { n };
+                self.kernel(d, n, swivel, turned)
+            }
+
+            /// The `cga!` kernel for distance `d` (in units of `L1 + L2`) and direction `n`.
+            #[inline(always)]
+            fn kernel(&self, d: $t, n: $Vec3, swivel: $t, turned: bool) -> $Pose {
+                let UnitArm { l1, l2, delta, .. } = self.unit;
                 let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, swivel);
                 // The kernel's rotors are unit (up to rounding) and qe's scalar is ≥ 0.
                 let shoulder: $Quat = qs.into();
