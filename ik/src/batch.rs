@@ -120,9 +120,12 @@ fn gather(targets: &[Vec3], swivels: &[f32], padding: Vec3, padding_swivel: f32)
     // A full chunk is read as fixed-size arrays, which LLVM turns into loads and shuffles;
     // lane-by-lane stores into a buffer read back as vectors would stall store forwarding.
     if let (Ok(targets), Ok(swivels)) = (<&[Vec3; LANES]>::try_from(targets), <&[f32; LANES]>::try_from(swivels)) {
-        let column =
-            |coordinate: fn(&Vec3) -> f32| f32x8::from(core::array::from_fn(|lane| coordinate(&targets[lane])));
-        return [column(|t| t.x), column(|t| t.y), column(|t| t.z), f32x8::from(*swivels)];
+        return [
+            f32x8::from(core::array::from_fn(|lane| targets[lane].x)),
+            f32x8::from(core::array::from_fn(|lane| targets[lane].y)),
+            f32x8::from(core::array::from_fn(|lane| targets[lane].z)),
+            f32x8::from(*swivels),
+        ];
     }
     let target = |lane: usize| targets.get(lane).copied().unwrap_or(padding);
     let swivel = |lane: usize| swivels.get(lane).copied().unwrap_or(padding_swivel);
