@@ -55,7 +55,9 @@ cga_fn! {
         let along = cut(-(pi_circle << e0) / (pi_circle << pi_circle) * d);
         let centre: Vector = along * n;
         let radius_squared = max(l1 * l1 - along * along, 0.0);
-        let towards: Vector = pi_swivel << l_sw;
+        // The reference direction turned, rather than the turned plane's direction: the part
+        // that depends only on n is ready before sin and cos are.
+        let towards: Vector = q_swivel * (pi_swivel_0 << l_sw) * reverse(q_swivel) / pi_norm;
         // cut: the elbow's coordinates become named numbers (expanded symbolically, the later
         // products with p_e would cancel terms of size |pw|² against L2² in f32), and unit(…, l1)
         // keeps the fact that the elbow lies on the sphere of radius L1.

@@ -7,8 +7,8 @@ fn the_solver_block_costs_no_more_than_today() {
     // 42 add, 5 div, 7 sqrt, one sin/cos pair. Today's bounds are below every one of them.
     let ops = ik::EXPANSION.operations;
     println!("{}", ops);
-    assert!(ops.multiplications <= 68, "{ops}");
-    assert!(ops.additions <= 39, "{ops}");
+    assert!(ops.multiplications <= 71, "{ops}");
+    assert!(ops.additions <= 37, "{ops}");
     assert!(ops.divisions <= 4, "{ops}");
     assert!(ops.square_roots <= 4, "{ops}");
     assert!(ops.trigonometric <= 2, "one sin/cos pair: {ops}");
