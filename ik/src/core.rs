@@ -5,8 +5,11 @@ use cga_core::{cga_fn, Rotor, Vector};
 cga_fn! {
     /// The shoulder and elbow rotors and the elbow position for a wrist target at distance `d`
     /// in the unit direction `n`, arm lengths `l1`, `l2` (with `delta = (l1 − l2)(l1 + l2)`,
-    /// computed factored by the caller so that it is exactly 0 for equal lengths) and a swivel
-    /// angle. The swivel reference is `+Z`; the caller turns targets on the Z axis away from it.
+    /// computed factored by the caller so that it is exactly 0 for equal lengths) and the
+    /// cosine and sine of the swivel angle (one `sin_cos` of the caller's: the block needs the
+    /// whole angle only, and measured, the solve is faster with the library call outside the
+    /// expansion). The swivel reference is `+Z`; the caller turns targets on the Z axis away
+    /// from it.
     ///
     /// The target comes as distance and direction so that the expansion's polynomials in the
     /// direction stay of size 1: in `f32`, |pw|⁸ underflows for targets 1e-5 from the shoulder.
@@ -23,7 +26,8 @@ cga_fn! {
         l1: T,
         l2: T,
         delta: T,
-        swivel: T,
+        cos_swivel: T,
+        sin_swivel: T,
     ) -> (Rotor<T>, Rotor<T>, Vector<T>) {
         // ── Step 1: the elbow point ─────────────────────────────────────────────────────
         // The target's direction; unit() lets the expansion use nx² + ny² + nz² = 1.
@@ -38,13 +42,15 @@ cga_fn! {
         let l_sw: Line = dual(e0 ^ up(n) ^ einf);            // shoulder → wrist, unit
         let pe2 = up(0.0, 0.0, 1.0);                         // swivel reference point: +Z
         let pi_swivel_0: Plane = dual(pe2 ^ up(n) ^ e0 ^ einf);
-        let q_swivel: Rotor = cos(0.5 * swivel) + sin(0.5 * swivel) * l_sw;
+        // The swivel rotor q = cos(θ/2) + sin(θ/2) l_sw turns a vector v ⟂ l_sw's axis to
+        // q v ~q = v ~q² = v (cos θ − sin θ l_sw): cos θ and sin θ come from the caller.
+        let turn: Rotor = cos_swivel - sin_swivel * l_sw;
         // The rotor keeps the plane's norm, |n × Z|: computed before the cut, it simplifies.
         // The plane is made unit: |n × Z| is tiny near the Z axis, and every product below
         // carrying it (the twist's cosine and sine, squared, times |l_m|²) would underflow in
         // f32 for a short upper arm.
         let pi_norm = norm(pi_swivel_0);
-        let pi_swivel: Plane = cut(q_swivel * pi_swivel_0 * reverse(q_swivel) / pi_norm);
+        let pi_swivel: Plane = cut(pi_swivel_0 * turn / pi_norm);
         // The paper splits the point pair dual(c_e ^ pi_swivel) with (√(PP·PP) − PP)/(einf⌋PP);
         // at full extension PP degenerates and that divides 0 by 0. The same point is the
         // circle's centre plus its radius along the swivel direction: the centre is where the
@@ -57,7 +63,7 @@ cga_fn! {
         let radius_squared = max(l1 * l1 - along * along, 0.0);
         // The reference direction turned, rather than the turned plane's direction: the part
         // that depends only on n is ready before sin and cos are.
-        let towards: Vector = q_swivel * (pi_swivel_0 << l_sw) * reverse(q_swivel) / pi_norm;
+        let towards: Vector = (pi_swivel_0 << l_sw) * turn / pi_norm;
         // cut: the elbow's coordinates become named numbers (expanded symbolically, the later
         // products with p_e would cancel terms of size |pw|² against L2² in f32), and unit(…, l1)
         // keeps the fact that the elbow lies on the sphere of radius L1.
@@ -90,28 +96,29 @@ cga_fn! {
         // the midpoint of p_ze and p_e; taking p_ze on the elbow's side of the xy-plane
         // (±L1·Z by the sign of p_e·e3, then a turn by π about x below it) keeps |p_ze + p_e| ≥ √2·L1.
         let elbow_z = scalar(p_e << e3);
-        let p_ze = up(0.0, 0.0, select(elbow_z, l1, -l1));
-        let l_m: Line = dual(e0 ^ (p_ze + pe) ^ einf);
+        // b: from the origin to p_ze + p_e, the line's direction (named: its three coordinates
+        // are numbers, and |b|² their sum of squares, with no cancellation).
+        let b: Vector = cut(p_e + select(elbow_z, l1, -l1) * e3);
+        let l_m: Line = dual(e0 ^ up(b) ^ einf);
         // q12 = l_m / |l_m|, turned by π about x (· e32) below the xy-plane. It is kept
-        // unnormalised: its sandwiches below need only |l_m|², and its square root is merged
-        // with q3's (√a·√b = √(ab)): one square root and one division fewer. |l_m|² is the sum
-        // of the squares of q12's named coefficients (no cancellation; those squares are in
-        // the sandwiches already), not 2 L1 (L1 + |p_e·e3|): that holds only as far as
-        // |p_e| = L1, which rounding keeps to 1e-3 for an arm with L2 = 1e4 L1 in f32.
+        // unnormalised: its sandwiches below need only |l_m|² = |b|², and its square root is
+        // merged with q3's (√a·√b = √(ab)): one square root and one division fewer.
         let q12_unnormalised: Rotor = cut(select(elbow_z, l_m, l_m * e32));
-        let l_m_squared = scalar(q12_unnormalised * reverse(q12_unnormalised));
+        let l_m_squared = scalar(b << b);
 
         // ── Step 4: the shoulder quaternion ────────────────────────────────────────────
-        // pi_yz2 is the rotated yz-plane (normal q12 e1); the twist q3 about the upper arm
-        // turns it onto the swivel plane. Its cosine and sine come from the rotated x and
-        // y normals, so no _sign = 0/0 arises when the wrist lies on pi_yz2.
-        // As for qe, cos and sin keep a common factor, |l_m|², that q3's
-        // normalisation removes.
-        let pi_yz2: Plane = q12_unnormalised * e1 * reverse(q12_unnormalised);
-        let pi_xz2: Plane = q12_unnormalised * e2 * reverse(q12_unnormalised);
+        // pi_yz2 = q12 e1 ~q12 is the rotated yz-plane; the twist q3 about the upper arm turns
+        // it onto the swivel plane. Its cosine and sine come from the rotated x and y normals,
+        // so no _sign = 0/0 arises when the wrist lies on pi_yz2. l_m is a bivector: its
+        // sandwich is the reflection in b, l_m v ~l_m = 2 (b·v) b − |b|² v, and the turn by π
+        // about x keeps e1 and negates e2. Written so, both share b·pi_swivel: 10
+        // multiplications instead of the expanded sandwiches' 20, and a shorter chain.
+        // As for qe, cos and sin keep a common factor, |l_m|², that q3's normalisation removes.
         let scale3 = l_m_squared;
-        let c3 = cut(-scalar(pi_yz2 << pi_swivel));
-        let s3 = cut(-scalar(pi_xz2 << pi_swivel));
+        let b_m = cut(scalar(b << pi_swivel));
+        let c3 = cut(l_m_squared * scalar(pi_swivel << e1) - 2.0 * scalar(b << e1) * b_m);
+        let s3_upper = l_m_squared * scalar(pi_swivel << e2) - 2.0 * scalar(b << e2) * b_m;
+        let s3 = cut(select(elbow_z, s3_upper, -s3_upper));
         let a3 = select(c3, scale3 + c3, s3);
         let b3 = select(c3, s3, scale3 - c3);
         let q3_unnormalised: Rotor = a3 + b3 * e21;

@@ -335,7 +335,8 @@ macro_rules! arm_solver {
             #[inline(always)]
             fn kernel(&self, d: $t, n: $Vec3, swivel: $t, turned: bool) -> $Pose {
                 let UnitArm { l1, l2, delta, .. } = self.unit;
-                let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, swivel);
+                let (sin, cos) = swivel.sin_cos();
+                let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, cos, sin);
                 // The kernel's rotors are unit (up to rounding) and qe's scalar is ≥ 0.
                 let shoulder: $Quat = qs.into();
                 let shoulder = if turned { turn().conjugate() * shoulder } else { shoulder };

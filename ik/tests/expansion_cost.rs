@@ -7,12 +7,13 @@ fn the_solver_block_costs_no_more_than_today() {
     // 42 add, 5 div, 7 sqrt, one sin/cos pair. Today's bounds are below every one of them.
     let ops = ik::EXPANSION.operations;
     println!("{}", ops);
-    assert!(ops.multiplications <= 71, "{ops}");
-    assert!(ops.additions <= 37, "{ops}");
+    assert!(ops.multiplications <= 65, "{ops}");
+    assert!(ops.additions <= 28, "{ops}");
     assert!(ops.divisions <= 4, "{ops}");
     assert!(ops.square_roots <= 4, "{ops}");
-    assert!(ops.trigonometric <= 2, "one sin/cos pair: {ops}");
-    assert!(ops.sign_functions == 0 && ops.comparisons <= 10, "{ops}");
+    // The block takes cos θ and sin θ: the solver computes them with one sin_cos call.
+    assert!(ops.trigonometric == 0, "{ops}");
+    assert!(ops.sign_functions == 0 && ops.comparisons <= 11, "{ops}");
 }
 
 #[test]
