@@ -100,7 +100,8 @@ impl Arm {
             );
             let turned = x.abs().max(y.abs()).simd_le(f32x8::splat(AXIS));
             let (y, z) = (turned.bitselect(-z, y), turned.bitselect(y, z));
-            let (qs, qe, _) = solve_arm(d, x, y, z, l1, l2, delta, swivel.cos(), swivel.sin());
+            let (sin, cos) = swivel.sin_cos();
+            let (qs, qe, _) = solve_arm(d, x, y, z, l1, l2, delta, cos, sin);
             // Back to quaternions (i = e3∧e2, j = e1∧e3, k = e2∧e1), the turn undone, w ≥ 0;
             // the kernel's rotors are unit up to rounding and qe's scalar is ≥ 0.
             let shoulder = [-qs.e23, -qs.e31, -qs.e12, qs.scalar];
