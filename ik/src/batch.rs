@@ -3,7 +3,7 @@
 use core::fmt;
 
 use glam::{Quat, Vec3};
-use wide::f32x8;
+use wide::{f32x4, f32x8};
 
 use crate::core::solve_arm;
 use crate::solver::single::{AXIS, ZERO_WRIST};
@@ -105,12 +105,8 @@ impl Arm {
             // Back to quaternions (i = e3∧e2, j = e1∧e3, k = e2∧e1), the turn undone, w ≥ 0;
             // the kernel's rotors are unit up to rounding and qe's scalar is ≥ 0.
             let shoulder = [-qs.e23, -qs.e31, -qs.e12, qs.scalar];
-            let shoulder = positive(untwist(shoulder, turned)).map(f32x8::to_array);
-            let elbow = [-qe.e23, -qe.e31, -qe.e12, qe.scalar].map(f32x8::to_array);
-            for (lane, pose) in poses.iter_mut().enumerate() {
-                let quat = |q: &[[f32; LANES]; 4]| Quat::from_xyzw(q[0][lane], q[1][lane], q[2][lane], q[3][lane]);
-                *pose = ArmPose { shoulder: quat(&shoulder), elbow: quat(&elbow) };
-            }
+            let shoulder = positive(untwist(shoulder, turned));
+            scatter(shoulder, [-qe.e23, -qe.e31, -qe.e12, qe.scalar], poses);
         }
         Ok(())
     }
@@ -136,6 +132,29 @@ fn gather(targets: &[Vec3], swivels: &[f32], padding: Vec3, padding_swivel: f32)
         f32x8::from(core::array::from_fn(|lane| target(lane).z)),
         f32x8::from(core::array::from_fn(swivel)),
     ]
+}
+
+/// Lane i of the (x, y, z, w) columns of both quaternions into `poses[i]`: four lanes at a time
+/// by 4×4 transposes, so each quaternion is one register (not four scalars put together).
+fn scatter(shoulder: [f32x8; 4], elbow: [f32x8; 4], poses: &mut [ArmPose]) {
+    let halves = |columns: [f32x8; 4]| {
+        columns.map(|column| {
+            let lanes = column.to_array();
+            [
+                f32x4::from([lanes[0], lanes[1], lanes[2], lanes[3]]),
+                f32x4::from([lanes[4], lanes[5], lanes[6], lanes[7]]),
+            ]
+        })
+    };
+    let (shoulder, elbow) = (halves(shoulder), halves(elbow));
+    for (half, poses) in poses.chunks_mut(LANES / 2).enumerate() {
+        let rows = |q: &[[f32x4; 2]; 4]| f32x4::transpose([q[0][half], q[1][half], q[2][half], q[3][half]]);
+        let (shoulder, elbow) = (rows(&shoulder), rows(&elbow));
+        for ((pose, shoulder), elbow) in poses.iter_mut().zip(shoulder).zip(elbow) {
+            *pose =
+                ArmPose { shoulder: Quat::from_array(shoulder.to_array()), elbow: Quat::from_array(elbow.to_array()) };
+        }
+    }
 }
 
 /// `conj(turn) * q` in the lanes where `turned`; `turn` is a quarter turn about +X.
