@@ -61,21 +61,12 @@ impl Arm {
             poses.len()
         );
         let (min, max) = self.reach();
-        // As `solve`: a lane near the shell's edge (or whose |pw|² under- or overflows) is
-        // left to `check`, so the batch accepts exactly what `solve` accepts.
-        let (inside, outside) = self.certainly_reachable();
-        let (inside, outside) = (f32x8::splat(inside), f32x8::splat(outside));
-        // Every target is checked before anything is written: eight at a time, and by `check`
-        // itself (exactly as `solve`) for a chunk with a lane that the fast test doubts.
-        for (chunk, (targets, swivels)) in targets.chunks(LANES).zip(swivels.chunks(LANES)).enumerate() {
-            let [x, y, z, swivel] = gather(targets, swivels, Vec3::X * max, 0.0);
-            let squared = x * x + y * y + z * z;
-            let finite = x.is_finite() & y.is_finite() & z.is_finite() & swivel.is_finite();
-            let fine = finite & squared.simd_ge(inside) & squared.simd_le(outside);
-            if fine.to_bitmask() != 0xff {
-                for (lane, (&target, &swivel)) in targets.iter().zip(swivels).enumerate() {
-                    self.check(target, swivel).map_err(|error| BatchError { index: chunk * LANES + lane, error })?;
-                }
+        // Every target is checked before anything is written, as `solve` checks it: the same
+        // squared-length fast accept, and `check` itself near the shell's edge (or where |pw|²
+        // under- or overflows), so the batch accepts exactly what `solve` accepts.
+        for (index, (&target, &swivel)) in targets.iter().zip(swivels).enumerate() {
+            if !self.certainly_valid(target, swivel) {
+                self.check(target, swivel).map_err(|error| BatchError { index, error })?;
             }
         }
         let unit = self.unit();

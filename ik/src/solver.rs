@@ -226,19 +226,18 @@ macro_rules! arm_solver {
             /// ```
             #[inline]
             pub fn solve(&self, pw: $Vec3, swivel: $t) -> Result<$Pose, IkError> {
-                // NaN fails both comparisons and goes to `check`.
-                let squared = pw.length_squared();
-                if !(squared >= self.unit.inside && squared <= self.unit.outside && swivel.is_finite()) {
+                if !self.certainly_valid(pw, swivel) {
                     self.check(pw, swivel)?;
                 }
                 Ok(self.solve_reachable(pw, swivel))
             }
 
-            /// `(inside, outside)`: finite targets with `inside ≤ |pw|² ≤ outside` are certainly
-            /// accepted by [`Self::check`].
-            #[allow(dead_code)] // by the f32 batch only
-            pub(crate) fn certainly_reachable(&self) -> ($t, $t) {
-                (self.unit.inside, self.unit.outside)
+            /// True when [`Self::check`] certainly accepts the target: finite and
+            /// `inside ≤ |pw|² ≤ outside` (NaN fails both comparisons). False says nothing.
+            #[inline(always)]
+            pub(crate) fn certainly_valid(&self, pw: $Vec3, swivel: $t) -> bool {
+                let squared = pw.length_squared();
+                squared >= self.unit.inside && squared <= self.unit.outside && swivel.is_finite()
             }
 
             /// The lengths in units of `L1 + L2`, and how targets are scaled to them.
