@@ -93,11 +93,11 @@ impl Arm {
             let (y, z) = (turned.bitselect(-z, y), turned.bitselect(y, z));
             let (sin, cos) = swivel.sin_cos();
             let (qs, qe, _) = solve_arm(d, x, y, z, l1, l2, delta, cos, sin);
-            // Back to quaternions (i = e3∧e2, j = e1∧e3, k = e2∧e1), the turn undone, w ≥ 0;
-            // the kernel's rotors are unit up to rounding and qe's scalar is ≥ 0.
-            let shoulder = [-qs.e23, -qs.e31, -qs.e12, qs.scalar];
+            // Back to quaternions, the turn undone, w ≥ 0: the kernel returns the rotors'
+            // reverses, whose (e23, e31, e12, scalar) are (x, y, z, w); qe's w is ≥ 0.
+            let shoulder = [qs.e23, qs.e31, qs.e12, qs.scalar];
             let shoulder = positive(untwist(shoulder, turned));
-            scatter(shoulder, [-qe.e23, -qe.e31, -qe.e12, qe.scalar], poses);
+            scatter(shoulder, [qe.e23, qe.e31, qe.e12, qe.scalar], poses);
         }
         Ok(())
     }

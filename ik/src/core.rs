@@ -3,7 +3,8 @@
 use cga_core::{cga_fn, Rotor, Vector};
 
 cga_fn! {
-    /// The shoulder and elbow rotors and the elbow position for a wrist target at distance `d`
+    /// The reverses of the shoulder and elbow rotors (`(e23, e31, e12, scalar)` of a reverse
+    /// are the quaternion's `(x, y, z, w)`) and the elbow position for a wrist target at distance `d`
     /// in the unit direction `n`, arm lengths `l1`, `l2` (with `delta = (l1 − l2)(l1 + l2)`,
     /// computed factored by the caller so that it is exactly 0 for equal lengths) and the
     /// cosine and sine of the swivel angle (one `sin_cos` of the caller's: the block needs the
@@ -123,7 +124,9 @@ cga_fn! {
         let b3 = select(c3, s3, scale3 - c3);
         let q3_unnormalised: Rotor = a3 + b3 * e21;
         let qs: Rotor = q12_unnormalised * q3_unnormalised / sqrt(l_m_squared * (a3 * a3 + b3 * b3));
-        (qs, qe, p_e)
+        // Reversed: a rotor's reverse has the quaternion's (x, y, z) = (e23, e31, e12) as is,
+        // so the sign changes fold into the expansion instead of following it.
+        (reverse(qs), reverse(qe), p_e)
     }
 
     /// The generated code of the solver's `cga!` block and what it costs per solve.

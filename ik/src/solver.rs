@@ -336,10 +336,15 @@ macro_rules! arm_solver {
                 let UnitArm { l1, l2, delta, .. } = self.unit;
                 let (sin, cos) = swivel.sin_cos();
                 let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, cos, sin);
-                // The kernel's rotors are unit (up to rounding) and qe's scalar is ≥ 0.
-                let shoulder: $Quat = qs.into();
-                let shoulder = if turned { turn().conjugate() * shoulder } else { shoulder };
-                $Pose { shoulder: if shoulder.w < 0.0 { -shoulder } else { shoulder }, elbow: qe.into() }
+                // The kernel returns the rotors' reverses, unit up to rounding: their (e23, e31,
+                // e12, scalar) are the quaternions' (x, y, z, w); qe's w is ≥ 0, and the
+                // shoulder's w is made ≥ 0 by flipping every sign bit with w's (no branch, and
+                // not the blend LLVM makes of `if w < 0 { -q }`, which every solve waits for).
+                let flip = qs.scalar.to_bits() & (-0.0 as $t).to_bits();
+                let signed = |c: $t| <$t>::from_bits(c.to_bits() ^ flip);
+                let shoulder = $Quat::from_xyzw(signed(qs.e23), signed(qs.e31), signed(qs.e12), signed(qs.scalar));
+                let shoulder = if turned { canonical(turn().conjugate() * shoulder) } else { shoulder };
+                $Pose { shoulder, elbow: $Quat::from_xyzw(qe.e23, qe.e31, qe.e12, qe.scalar) }
             }
 
             /// Checks a target as [`Self::solve`] does: finite and within the (tolerant) shell.
