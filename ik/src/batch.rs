@@ -164,6 +164,7 @@ fn untwist([x, y, z, w]: [f32x8; 4], turned: f32x8) -> [f32x8; 4] {
 
 /// The same rotation with `w ≥ 0`, lane-wise.
 fn positive([x, y, z, w]: [f32x8; 4]) -> [f32x8; 4] {
-    let negative = w.simd_lt(f32x8::ZERO);
-    [negative.bitselect(-x, x), negative.bitselect(-y, y), negative.bitselect(-z, z), negative.bitselect(-w, w)]
+    // Every sign bit flipped with w's, as `solve` does.
+    let flip = w & f32x8::splat(-0.0);
+    [x ^ flip, y ^ flip, z ^ flip, w ^ flip]
 }
