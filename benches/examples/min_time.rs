@@ -10,40 +10,37 @@ use glam::{DVec3, Vec3};
 use std::hint::black_box;
 use std::time::Instant;
 
-#[inline(never)]
-fn cga(arm: &ik::Arm, t: &[Vec3], s: &[f32]) -> f32 {
-    t.iter().zip(s).map(|(&t, &s)| arm.solve(black_box(t), black_box(s)).unwrap().shoulder.w).sum()
+/// The three single-target solvers in one precision, each a function of its own (as in a
+/// criterion closure): the sum of the shoulders' `w` over the inputs.
+macro_rules! solvers {
+    ($module:ident, $t:ident, $Vec3:ident, $Arm:ident, $precision:ident) => {
+        mod $module {
+            use super::*;
+            #[inline(never)]
+            pub fn cga(arm: &ik::$Arm, t: &[$Vec3], s: &[$t]) -> $t {
+                t.iter().zip(s).map(|(&t, &s)| arm.solve(black_box(t), black_box(s)).unwrap().shoulder.w).sum()
+            }
+            #[inline(never)]
+            pub fn conventional(l1: $t, l2: $t, t: &[$Vec3], s: &[$t]) -> $t {
+                let solve = |t, s| benches::conventional::$precision::solve(l1, l2, t, s).shoulder.w;
+                t.iter().zip(s).map(|(&t, &s)| solve(black_box(t), black_box(s))).sum()
+            }
+            #[inline(never)]
+            pub fn glam(l1: $t, l2: $t, t: &[$Vec3], s: &[$t]) -> $t {
+                let solve = |t, s| benches::glam_by_hand::$precision::solve(l1, l2, t, s).0.w;
+                t.iter().zip(s).map(|(&t, &s)| solve(black_box(t), black_box(s))).sum()
+            }
+        }
+    };
 }
-#[inline(never)]
-fn conv(l1: f32, l2: f32, t: &[Vec3], s: &[f32]) -> f32 {
-    t.iter()
-        .zip(s)
-        .map(|(&t, &s)| benches::conventional::single::solve(l1, l2, black_box(t), black_box(s)).shoulder.w)
-        .sum()
-}
-#[inline(never)]
-fn glam(l1: f32, l2: f32, t: &[Vec3], s: &[f32]) -> f32 {
-    t.iter().zip(s).map(|(&t, &s)| benches::glam_by_hand::single::solve(l1, l2, black_box(t), black_box(s)).0.w).sum()
-}
+
+solvers!(f32_solvers, f32, Vec3, Arm, single);
+solvers!(f64_solvers, f64, DVec3, DArm, double);
+
 #[inline(never)]
 fn batch(arm: &ik::Arm, t: &[Vec3], s: &[f32], poses: &mut [ik::ArmPose]) -> f32 {
     arm.solve_many(t, s, poses).unwrap();
     poses[0].shoulder.w
-}
-#[inline(never)]
-fn cga64(arm: &ik::DArm, t: &[DVec3], s: &[f64]) -> f64 {
-    t.iter().zip(s).map(|(&t, &s)| arm.solve(black_box(t), black_box(s)).unwrap().shoulder.w).sum()
-}
-#[inline(never)]
-fn conv64(l1: f64, l2: f64, t: &[DVec3], s: &[f64]) -> f64 {
-    t.iter()
-        .zip(s)
-        .map(|(&t, &s)| benches::conventional::double::solve(l1, l2, black_box(t), black_box(s)).shoulder.w)
-        .sum()
-}
-#[inline(never)]
-fn glam64(l1: f64, l2: f64, t: &[DVec3], s: &[f64]) -> f64 {
-    t.iter().zip(s).map(|(&t, &s)| benches::glam_by_hand::double::solve(l1, l2, black_box(t), black_box(s)).0.w).sum()
 }
 
 fn main() {
@@ -61,13 +58,13 @@ fn main() {
         for which in (0..7).filter(|w| selected.is_none_or(|a| a.split(',').any(|x| x == w.to_string()))) {
             let start = Instant::now();
             let s = match which {
-                0 => cga(&arm, &targets, &swivels) as f64,
-                1 => conv(l1, l2, &targets, &swivels) as f64,
-                2 => glam(l1, l2, &targets, &swivels) as f64,
+                0 => f32_solvers::cga(&arm, &targets, &swivels) as f64,
+                1 => f32_solvers::conventional(l1, l2, &targets, &swivels) as f64,
+                2 => f32_solvers::glam(l1, l2, &targets, &swivels) as f64,
                 3 => batch(&arm, &targets, &swivels, &mut poses) as f64,
-                4 => cga64(&darm, &t64, &s64),
-                5 => conv64(m1, m2, &t64, &s64),
-                _ => glam64(m1, m2, &t64, &s64),
+                4 => f64_solvers::cga(&darm, &t64, &s64),
+                5 => f64_solvers::conventional(m1, m2, &t64, &s64),
+                _ => f64_solvers::glam(m1, m2, &t64, &s64),
             };
             black_box(s);
             best[which] = best[which].min(start.elapsed().as_nanos() as f64 / targets.len() as f64);
