@@ -70,11 +70,10 @@ cga_fn! {
         // keeps the fact that the elbow lies on the sphere of radius L1.
         // |towards| = |pi_swivel| |l_sw| = 1 (normal ⟂ line, both unit).
         let p_e: Vector = unit(cut(centre + sqrt(radius_squared) * towards), l1);
-        let pe = up(p_e);
 
         // ── Step 2: the elbow quaternion ───────────────────────────────────────────────
         // The paper takes cos θ4 from the lines l_se = dual(e0 ∧ pe ∧ einf) and
-        // l_ew = dual(pe ∧ pw ∧ einf): −(l_se ⌋ l_ew) = p_e·(w − p_e) = p_e·w − L1². The swivel
+        // l_ew = dual(pe ∧ pw ∧ einf), pe = up(p_e): −(l_se ⌋ l_ew) = p_e·(w − p_e) = p_e·w − L1². The swivel
         // offset of p_e is ⟂ w, so p_e·w = centre·w (the law of cosines), and
         // |p_e ∧ w| = |offset| |w| (the law of sines). p_e is a named cut, so the macro cannot
         // see either; written so, they cost 2 multiplications instead of 13 and a square root.
