@@ -77,26 +77,23 @@ impl Arm {
         {
             let [x, y, z, swivel] = gather(targets, swivels, padding, 0.0);
             let (x, y, z) = (x * prescale * inverse_scale, y * prescale * inverse_scale, z * prescale * inverse_scale);
-            // As `solve_reachable`, lane-wise: a wrist at the shoulder is the limit along +Z, and
-            // a target on the Z axis is turned by a quarter turn about +X (+Y onto +Z).
-            let tiny = f32x8::splat(ZERO_WRIST);
             let d = (x * x + y * y + z * z).sqrt();
-            let at_shoulder = d.simd_lt(tiny);
             let inverse_d = f32x8::ONE / d;
-            let (d, x, y, z) = (
-                at_shoulder.bitselect(tiny, d),
-                at_shoulder.bitselect(f32x8::ZERO, x * inverse_d),
-                at_shoulder.bitselect(f32x8::ZERO, y * inverse_d),
-                at_shoulder.bitselect(f32x8::ONE, z * inverse_d),
-            );
-            let turned = x.abs().max(y.abs()).simd_le(f32x8::splat(AXIS));
-            let (y, z) = (turned.bitselect(-z, y), turned.bitselect(y, z));
+            let (x, y, z) = (x * inverse_d, y * inverse_d, z * inverse_d);
+            // A wrist at the shoulder or a target on the Z axis (rare): the chunk is solved
+            // lane by lane by `solve` itself, so the lanes need no selects for them.
+            let rare = d.simd_lt(f32x8::splat(ZERO_WRIST)) | x.abs().max(y.abs()).simd_le(f32x8::splat(AXIS));
+            if rare.any() {
+                for ((pose, &target), &swivel) in poses.iter_mut().zip(targets).zip(swivels) {
+                    *pose = self.solve_reachable(target, swivel);
+                }
+                continue;
+            }
             let (sin, cos) = swivel.sin_cos();
             let (qs, qe, _) = solve_arm(d, x, y, z, l1, l2, delta, cos, sin);
-            // Back to quaternions, the turn undone, w ≥ 0: the kernel returns the rotors'
-            // reverses, whose (e23, e31, e12, scalar) are (x, y, z, w); qe's w is ≥ 0.
-            let shoulder = [qs.e23, qs.e31, qs.e12, qs.scalar];
-            let shoulder = positive(untwist(shoulder, turned));
+            // Back to quaternions, w ≥ 0: the kernel returns the rotors' reverses, whose
+            // (e23, e31, e12, scalar) are (x, y, z, w); qe's w is ≥ 0.
+            let shoulder = positive([qs.e23, qs.e31, qs.e12, qs.scalar]);
             scatter(shoulder, [qe.e23, qe.e31, qe.e12, qe.scalar], poses);
         }
         Ok(())
@@ -146,20 +143,6 @@ fn scatter(shoulder: [f32x8; 4], elbow: [f32x8; 4], poses: &mut [ArmPose]) {
                 ArmPose { shoulder: Quat::from_array(shoulder.to_array()), elbow: Quat::from_array(elbow.to_array()) };
         }
     }
-}
-
-/// `conj(turn) * q` in the lanes where `turned`; `turn` is a quarter turn about +X.
-fn untwist([x, y, z, w]: [f32x8; 4], turned: f32x8) -> [f32x8; 4] {
-    // conj(turn) = (−s, 0, 0, c), c = s = √½: w' = c w + s x, x' = c x − s w, y' = c y + s z,
-    // z' = c z − s y.
-    let h = f32x8::splat(core::f32::consts::FRAC_1_SQRT_2);
-    let turned_back = [h * (x - w), h * (y + z), h * (z - y), h * (w + x)];
-    [
-        turned.bitselect(turned_back[0], x),
-        turned.bitselect(turned_back[1], y),
-        turned.bitselect(turned_back[2], z),
-        turned.bitselect(turned_back[3], w),
-    ]
 }
 
 /// The same rotation with `w ≥ 0`, lane-wise.

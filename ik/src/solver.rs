@@ -298,7 +298,7 @@ macro_rules! arm_solver {
             /// The solver proper, for a finite target within the (tolerant) shell. Inline, so
             /// that a caller's loop holds the straight-line kernel (as glam's methods are).
             #[inline]
-            fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
+            pub(crate) fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
                 // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
                 // square of the expansion far from overflow and underflow, whatever the units.
                 // (The same arithmetic as `solve_many`'s lanes, so both give the same poses.)
