@@ -64,9 +64,16 @@ impl Arm {
         // Every target is checked before anything is written, as `solve` checks it: the same
         // squared-length fast accept, and `check` itself near the shell's edge (or where |pw|²
         // under- or overflows), so the batch accepts exactly what `solve` accepts.
-        for (index, (&target, &swivel)) in targets.iter().zip(swivels).enumerate() {
-            if !self.certainly_valid(target, swivel) {
-                self.check(target, swivel).map_err(|error| BatchError { index, error })?;
+        // First without a branch per target (LLVM can vectorise it), then exactly, if needed.
+        let all_valid = targets
+            .iter()
+            .zip(swivels)
+            .fold(true, |all, (&target, &swivel)| all & self.certainly_valid(target, swivel));
+        if !all_valid {
+            for (index, (&target, &swivel)) in targets.iter().zip(swivels).enumerate() {
+                if !self.certainly_valid(target, swivel) {
+                    self.check(target, swivel).map_err(|error| BatchError { index, error })?;
+                }
             }
         }
         let unit = self.unit();
