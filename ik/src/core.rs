@@ -114,13 +114,12 @@ cga_fn! {
         // about x keeps e1 and negates e2. Written so, both share b·pi_swivel: 10
         // multiplications instead of the expanded sandwiches' 20, and a shorter chain.
         // As for qe, cos and sin keep a common factor, |l_m|², that q3's normalisation removes.
-        let scale3 = l_m_squared;
         let b_m = cut(scalar(b << pi_swivel));
         let c3 = cut(l_m_squared * scalar(pi_swivel << e1) - 2.0 * scalar(b << e1) * b_m);
         let s3_upper = l_m_squared * scalar(pi_swivel << e2) - 2.0 * scalar(b << e2) * b_m;
         let s3 = cut(select(elbow_z, s3_upper, -s3_upper));
-        let a3 = select(c3, scale3 + c3, s3);
-        let b3 = select(c3, s3, scale3 - c3);
+        let a3 = select(c3, l_m_squared + c3, s3);
+        let b3 = select(c3, s3, l_m_squared - c3);
         let q3_unnormalised: Rotor = a3 + b3 * e21;
         let qs: Rotor = q12_unnormalised * q3_unnormalised / sqrt(l_m_squared * (a3 * a3 + b3 * b3));
         // Reversed: a rotor's reverse has the quaternion's (x, y, z) = (e23, e31, e12) as is,

@@ -107,7 +107,7 @@ macro_rules! arm_solver {
         }
 
         /// A unit quaternion with `w ≥ 0` (the same rotation).
-        pub(crate) fn canonical(q: $Quat) -> $Quat {
+        fn canonical(q: $Quat) -> $Quat {
             let q = q.normalize();
             if q.w < 0.0 {
                 -q
