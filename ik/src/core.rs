@@ -17,7 +17,10 @@ cga_fn! {
     ///
     /// Inputs must be valid: `0 < d`, `|l1 − l2| ≤ d ≤ l1 + l2` up to rounding (the radicands
     /// are clamped), and `n` not along Z.
-    #[inline]
+    ///
+    /// Always inlined: the batch's AVX lanes are compiled with AVX enabled only where they are
+    /// inlined (a separate instance for them would be compiled without it).
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn solve_arm<T: Scalar>(
         d: T,

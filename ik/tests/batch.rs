@@ -1,4 +1,4 @@
-//! `solve_many` (eight SIMD lanes) gives `solve`'s poses, for batch sizes that do and do not
+//! `solve_many` (SIMD lanes) gives `solve`'s poses, for batch sizes that do and do not
 //! fill the lanes, degenerate targets included.
 
 use glam::{Quat, Vec3};

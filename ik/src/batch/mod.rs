@@ -1,0 +1,249 @@
+//! Many targets per call: the same `cga!` kernel on SIMD lanes, a chunk of targets at a time.
+//!
+//! The chunk loop is written once, over [`Lanes`]; its instance is `wide::f32x8` (any
+//! target; SSE2 on a default x86-64 build).
+
+use core::fmt;
+
+use cga_core::Scalar;
+use glam::{Quat, Vec3};
+
+use crate::core::solve_arm;
+use crate::solver::single::{AXIS, ZERO_WRIST};
+use crate::{Arm, ArmPose, IkError};
+
+mod portable;
+
+/// The most lanes any [`Lanes`] type has (the padded last chunk's buffer size).
+const MAX_LANES: usize = 16;
+
+/// The first target of a batch that could not be solved, and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BatchError {
+    /// Its index in the batch.
+    pub index: usize,
+    /// What [`Arm::solve`] says of it.
+    pub error: IkError,
+}
+
+impl fmt::Display for BatchError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "target {}: {}", self.index, self.error)
+    }
+}
+
+impl std::error::Error for BatchError {}
+
+impl Arm {
+    /// Solves `targets[i]` with `swivels[i]` into `poses[i]`, several at a time in SIMD lanes:
+    /// the same `cga!` expansion as [`Arm::solve`], instantiated for a SIMD lane type, so every
+    /// pose equals `solve`'s up to rounding (the swivel's sine and cosine come from `wide`'s
+    /// vectorised `sin_cos`, not from the standard library's).
+    ///
+    /// Eight lanes of `wide::f32x8`.
+    ///
+    /// All targets are checked first; on the first one `solve` would reject, nothing is
+    /// written and its index comes back in the error.
+    ///
+    /// # Panics
+    ///
+    /// If the three slices differ in length.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// let arm = ik::Arm::new(1.4, 1.3)?;
+    /// let targets = [Vec3::new(1.1, 1.1, 1.1), Vec3::new(0.0, 0.5, 2.0), Vec3::X];
+    /// let mut poses = [ik::ArmPose { shoulder: glam::Quat::IDENTITY, elbow: glam::Quat::IDENTITY }; 3];
+    /// arm.solve_many(&targets, &[0.0, 1.0, -1.0], &mut poses).unwrap();
+    /// let (_, wrist) = arm.forward(&poses[1]);
+    /// assert!(wrist.distance(targets[1]) < 1e-5);
+    /// let error = arm.solve_many(&[Vec3::X, Vec3::splat(9.0)], &[0.0, 0.0], &mut poses[..2]).unwrap_err();
+    /// assert_eq!(error.index, 1);
+    /// # Ok::<(), ik::IkError>(())
+    /// ```
+    pub fn solve_many(&self, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) -> Result<(), BatchError> {
+        assert!(
+            targets.len() == swivels.len() && targets.len() == poses.len(),
+            "solve_many: {} targets, {} swivels and {} poses",
+            targets.len(),
+            swivels.len(),
+            poses.len()
+        );
+        solve_batch::<wide::f32x8>(self, targets, swivels, poses)
+    }
+}
+
+/// The whole batch on lanes `L`: checked, then solved chunk by chunk.
+#[inline(always)]
+fn solve_batch<L: Lanes>(
+    arm: &Arm,
+    targets: &[Vec3],
+    swivels: &[f32],
+    poses: &mut [ArmPose],
+) -> Result<(), BatchError> {
+    // Every target is checked before anything is written, as `solve` checks it: the same
+    // squared-length fast accept, and `check` itself near the shell's edge (or where |pw|²
+    // under- or overflows), so the batch accepts exactly what `solve` accepts.
+    // First without a branch per target (LLVM vectorises it), then exactly, if needed.
+    let all_valid =
+        targets.iter().zip(swivels).fold(true, |all, (&target, &swivel)| all & arm.certainly_valid(target, swivel));
+    if !all_valid {
+        first_error(arm, targets, swivels)?;
+    }
+    solve_chunks::<L>(arm, targets, swivels, poses);
+    Ok(())
+}
+
+/// The first target `solve` would reject, if any.
+#[cold]
+#[inline(never)]
+fn first_error(arm: &Arm, targets: &[Vec3], swivels: &[f32]) -> Result<(), BatchError> {
+    for (index, (&target, &swivel)) in targets.iter().zip(swivels).enumerate() {
+        if !arm.certainly_valid(target, swivel) {
+            arm.check(target, swivel).map_err(|error| BatchError { index, error })?;
+        }
+    }
+    Ok(())
+}
+
+/// A SIMD lane type the batch runs the kernel on: the `cga!` block's arithmetic
+/// ([`Scalar`]), and what the chunk loop needs around it.
+trait Lanes: Scalar {
+    /// Targets per chunk (at most [`MAX_LANES`]).
+    const COUNT: usize;
+    /// The x, y, z and swivel columns of `COUNT` targets.
+    fn gather(targets: &[Vec3], swivels: &[f32]) -> [Self; 4];
+    /// Whether any lane is below `limit`.
+    fn any_less(self, limit: f32) -> bool;
+    /// Whether any lane is at most `limit`.
+    fn any_at_most(self, limit: f32) -> bool;
+    /// The sine and cosine of every lane.
+    fn sin_cos(self) -> (Self, Self);
+    /// Each lane with its sign bit flipped where `sign`'s lane is negative (`-0` included).
+    fn flip_sign_by(self, sign: Self) -> Self;
+    /// Lane i of the shoulder's and the elbow's `(x, y, z, w)` columns into `poses[i]`
+    /// (`COUNT` poses).
+    fn scatter(shoulder: [Self; 4], elbow: [Self; 4], poses: &mut [ArmPose]);
+}
+
+/// Every target, `L::COUNT` at a time; the last chunk is padded with a reachable target.
+#[inline(always)]
+fn solve_chunks<L: Lanes>(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) {
+    let (min, max) = arm.reach();
+    let mut padded_targets = [Vec3::X * 0.5 * (min + max); MAX_LANES];
+    let mut padded_swivels = [0.0; MAX_LANES];
+    let mut padded_poses = [ArmPose { shoulder: Quat::IDENTITY, elbow: Quat::IDENTITY }; MAX_LANES];
+    for start in (0..targets.len()).step_by(L::COUNT) {
+        let end = targets.len().min(start + L::COUNT);
+        let full = end - start == L::COUNT;
+        // One call of the (inlined) chunk for both cases: the loop holds the kernel once.
+        let (chunk_targets, chunk_swivels, chunk_poses) = if full {
+            (&targets[start..end], &swivels[start..end], &mut poses[start..end])
+        } else {
+            padded_targets[..end - start].copy_from_slice(&targets[start..end]);
+            padded_swivels[..end - start].copy_from_slice(&swivels[start..end]);
+            let count = L::COUNT;
+            (&padded_targets[..count], &padded_swivels[..count], &mut padded_poses[..count])
+        };
+        solve_chunk::<L>(arm, chunk_targets, chunk_swivels, chunk_poses);
+        if !full {
+            poses[start..end].copy_from_slice(&padded_poses[..end - start]);
+        }
+    }
+}
+
+/// One chunk of `L::COUNT` valid targets.
+#[inline(always)]
+fn solve_chunk<L: Lanes>(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) {
+    let unit = arm.unit();
+    let [x, y, z, swivel] = L::gather(targets, swivels);
+    // In units of L1 + L2, by the same two multiplications as `solve`.
+    let (prescale, inverse_scale) = (L::from_f64(unit.prescale.into()), L::from_f64(unit.inverse_scale.into()));
+    let (x, y, z) = (x * prescale * inverse_scale, y * prescale * inverse_scale, z * prescale * inverse_scale);
+    let d = (x * x + y * y + z * z).sqrt();
+    let inverse_d = L::from_f64(1.0) / d;
+    let (x, y, z) = (x * inverse_d, y * inverse_d, z * inverse_d);
+    // A wrist at the shoulder or a target on the Z axis (rare): the chunk is solved lane by
+    // lane by `solve` itself, so the lanes need no selects for them.
+    if d.any_less(ZERO_WRIST) || x.abs().max(y.abs()).any_at_most(AXIS) {
+        return solve_each(arm, targets, swivels, poses);
+    }
+    let (sin, cos) = swivel.sin_cos();
+    let splat = |value: f32| L::from_f64(value.into());
+    let (qs, qe, _) = solve_arm(d, x, y, z, splat(unit.l1), splat(unit.l2), splat(unit.delta), cos, sin);
+    // Back to quaternions, w ≥ 0: the kernel returns the rotors' reverses, whose
+    // (e23, e31, e12, scalar) are (x, y, z, w); qe's w is ≥ 0, and the shoulder's every sign
+    // bit is flipped with w's, as `solve` does.
+    let w = qs.scalar;
+    let shoulder = [qs.e23.flip_sign_by(w), qs.e31.flip_sign_by(w), qs.e12.flip_sign_by(w), w.flip_sign_by(w)];
+    L::scatter(shoulder, [qe.e23, qe.e31, qe.e12, qe.scalar], poses);
+}
+
+/// A chunk with a rare lane, target by target.
+#[cold]
+#[inline(never)]
+fn solve_each(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) {
+    for ((pose, &target), &swivel) in poses.iter_mut().zip(targets).zip(swivels) {
+        *pose = arm.solve_reachable(target, swivel);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn angle(a: Quat, b: Quat) -> f32 {
+        let relative = a.conjugate() * b;
+        2.0 * relative.xyz().length().atan2(relative.w.abs())
+    }
+
+    /// A reachable target: a direction (sometimes on or next to the Z axis, sometimes the
+    /// shoulder itself, which the lanes leave to `solve`) at a fraction of the reach.
+    fn target(arm: &Arm, direction: [f32; 3], kind: u8, fraction: f32) -> Vec3 {
+        let (min, max) = arm.reach();
+        let direction = match kind {
+            0 => Vec3::new(0.0, 0.0, direction[2].signum()),
+            1 => Vec3::new(1e-13, 0.0, 1.0),
+            _ => Vec3::from(direction).try_normalize().unwrap_or(Vec3::X),
+        };
+        direction * (min + fraction * (max - min))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
+
+        /// The portable lanes give `solve`'s poses.
+        #[test]
+        fn every_lane_type_solves_like_solve(
+            (l1, l2) in (0.2..3.0f32, 0.2..3.0f32),
+            raw in prop::collection::vec((prop::array::uniform3(-1.0..1.0f32), 0..12u8, 0.0..1.0f32, -3.2..3.2f32), 0..41),
+        ) {
+            let arm = Arm::new(l1, l2).unwrap();
+            let targets: Vec<Vec3> = raw.iter().map(|&(d, kind, t, _)| target(&arm, d, kind, t)).collect();
+            let swivels: Vec<f32> = raw.iter().map(|r| r.3).collect();
+            let unset = ArmPose { shoulder: Quat::IDENTITY, elbow: Quat::IDENTITY };
+            let mut portable = vec![unset; targets.len()];
+            solve_batch::<wide::f32x8>(&arm, &targets, &swivels, &mut portable).unwrap();
+            for ((&target, &swivel), pose) in targets.iter().zip(&swivels).zip(&portable) {
+                let single = arm.solve(target, swivel).unwrap();
+                prop_assert!(angle(pose.shoulder, single.shoulder) < 1e-5, "{target}: {pose:?} vs {single:?}");
+                prop_assert!(angle(pose.elbow, single.elbow) < 1e-5, "{target}: {pose:?} vs {single:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_portable_lanes_report_the_first_bad_target() {
+        let arm = Arm::new(1.4, 1.3).unwrap();
+        let mut targets = [Vec3::new(1.0, 1.0, 1.0); 11];
+        targets[9] = Vec3::splat(9.0);
+        targets[10] = Vec3::NAN;
+        let marker = ArmPose { shoulder: Quat::from_rotation_z(1.0), elbow: Quat::IDENTITY };
+        let mut poses = [marker; 11];
+        let error = solve_batch::<wide::f32x8>(&arm, &targets, &[0.0; 11], &mut poses).unwrap_err();
+        assert_eq!(error.index, 9);
+        assert!(matches!(error.error, IkError::Unreachable { .. }));
+        assert!(poses.iter().all(|pose| *pose == marker));
+    }
+}

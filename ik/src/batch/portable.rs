@@ -1,0 +1,71 @@
+//! Eight lanes of `wide::f32x8`: any target (SSE2 on a default x86-64 build, NEON on
+//! aarch64, plain arrays elsewhere).
+
+use glam::{Quat, Vec3};
+use wide::{f32x4, f32x8};
+
+use super::Lanes;
+use crate::ArmPose;
+
+impl Lanes for f32x8 {
+    const COUNT: usize = 8;
+
+    #[inline(always)]
+    fn gather(targets: &[Vec3], swivels: &[f32]) -> [Self; 4] {
+        // Fixed-size arrays, which LLVM turns into loads and shuffles.
+        let (targets, swivels): (&[Vec3; 8], &[f32; 8]) =
+            (targets.try_into().expect("a chunk of 8"), swivels.try_into().expect("a chunk of 8"));
+        [
+            f32x8::from(core::array::from_fn(|lane| targets[lane].x)),
+            f32x8::from(core::array::from_fn(|lane| targets[lane].y)),
+            f32x8::from(core::array::from_fn(|lane| targets[lane].z)),
+            f32x8::from(*swivels),
+        ]
+    }
+
+    #[inline(always)]
+    fn any_less(self, limit: f32) -> bool {
+        self.simd_lt(f32x8::splat(limit)).any()
+    }
+
+    #[inline(always)]
+    fn any_at_most(self, limit: f32) -> bool {
+        self.simd_le(f32x8::splat(limit)).any()
+    }
+
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f32x8::sin_cos(self)
+    }
+
+    #[inline(always)]
+    fn flip_sign_by(self, sign: Self) -> Self {
+        self ^ (sign & f32x8::splat(-0.0))
+    }
+
+    /// Four lanes at a time by 4×4 transposes, so each quaternion is one register (not four
+    /// scalars put together).
+    #[inline(always)]
+    fn scatter(shoulder: [Self; 4], elbow: [Self; 4], poses: &mut [ArmPose]) {
+        let halves = |columns: [f32x8; 4]| {
+            columns.map(|column| {
+                let lanes = column.to_array();
+                [
+                    f32x4::from([lanes[0], lanes[1], lanes[2], lanes[3]]),
+                    f32x4::from([lanes[4], lanes[5], lanes[6], lanes[7]]),
+                ]
+            })
+        };
+        let (shoulder, elbow) = (halves(shoulder), halves(elbow));
+        for (half, poses) in poses.chunks_mut(4).enumerate() {
+            let rows = |q: &[[f32x4; 2]; 4]| f32x4::transpose([q[0][half], q[1][half], q[2][half], q[3][half]]);
+            let (shoulder, elbow) = (rows(&shoulder), rows(&elbow));
+            for ((pose, shoulder), elbow) in poses.iter_mut().zip(shoulder).zip(elbow) {
+                *pose = ArmPose {
+                    shoulder: Quat::from_array(shoulder.to_array()),
+                    elbow: Quat::from_array(elbow.to_array()),
+                };
+            }
+        }
+    }
+}
