@@ -1,7 +1,8 @@
 //! Many targets per call: the same `cga!` kernel on SIMD lanes, a chunk of targets at a time.
 //!
-//! The chunk loop is written once, over [`Lanes`]; its instance is `wide::f32x8` (any
-//! target; SSE2 on a default x86-64 build).
+//! The chunk loop is written once, over [`Lanes`]; its instances are `wide::f32x8` (any
+//! target; SSE2 on a default x86-64 build) and, chosen at run time, sixteen lanes in two AVX
+//! registers ([`avx`]) where the CPU has AVX.
 
 use core::fmt;
 
@@ -12,6 +13,8 @@ use crate::core::solve_arm;
 use crate::solver::single::{AXIS, ZERO_WRIST};
 use crate::{Arm, ArmPose, IkError};
 
+#[cfg(target_arch = "x86_64")]
+mod avx;
 mod portable;
 
 /// The most lanes any [`Lanes`] type has (the padded last chunk's buffer size).
@@ -40,7 +43,8 @@ impl Arm {
     /// pose equals `solve`'s up to rounding (the swivel's sine and cosine come from `wide`'s
     /// vectorised `sin_cos`, not from the standard library's).
     ///
-    /// Eight lanes of `wide::f32x8`.
+    /// Sixteen lanes in AVX registers where the CPU has AVX (detected at run time, so a
+    /// default build gets them), otherwise eight lanes of `wide::f32x8`.
     ///
     /// All targets are checked first; on the first one `solve` would reject, nothing is
     /// written and its index comes back in the error.
@@ -69,6 +73,10 @@ impl Arm {
             swivels.len(),
             poses.len()
         );
+        #[cfg(target_arch = "x86_64")]
+        if let Some(result) = avx::solve_batch(self, targets, swivels, poses) {
+            return result;
+        }
         solve_batch::<wide::f32x8>(self, targets, swivels, poses)
     }
 }
@@ -213,7 +221,10 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
 
-        /// The portable lanes give `solve`'s poses.
+        /// The portable lanes give `solve`'s poses; the AVX lanes (where the CPU has AVX2) give
+        /// the portable lanes' poses bit for bit: the same IEEE operations in the same order
+        /// (to rounding in builds where `wide` fuses multiply-adds). The AVX lanes against
+        /// `solve` are tested through `solve_many` (tests/batch.rs).
         #[test]
         fn every_lane_type_solves_like_solve(
             (l1, l2) in (0.2..3.0f32, 0.2..3.0f32),
@@ -229,6 +240,27 @@ mod tests {
                 let single = arm.solve(target, swivel).unwrap();
                 prop_assert!(angle(pose.shoulder, single.shoulder) < 1e-5, "{target}: {pose:?} vs {single:?}");
                 prop_assert!(angle(pose.elbow, single.elbow) < 1e-5, "{target}: {pose:?} vs {single:?}");
+            }
+            // Bit for bit on chunks without a rare lane (a chunk with one is solved by `solve`,
+            // whose sine and cosine are the standard library's): the targets off the Z axis.
+            #[cfg(target_arch = "x86_64")]
+            {
+                let ordinary: Vec<usize> = (0..raw.len()).filter(|&i| raw[i].1 >= 2 && raw[i].2 > 0.01).collect();
+                let targets: Vec<Vec3> = ordinary.iter().map(|&i| targets[i]).collect();
+                let swivels: Vec<f32> = ordinary.iter().map(|&i| swivels[i]).collect();
+                let mut portable = vec![unset; targets.len()];
+                let mut lanes = vec![unset; targets.len()];
+                solve_batch::<wide::f32x8>(&arm, &targets, &swivels, &mut portable).unwrap();
+                if avx::solve_batch(&arm, &targets, &swivels, &mut lanes).is_some() {
+                    for (avx, portable) in lanes.iter().zip(&portable) {
+                        if cfg!(target_feature = "fma") {
+                            prop_assert!(angle(avx.shoulder, portable.shoulder) < 1e-6);
+                            prop_assert!(angle(avx.elbow, portable.elbow) < 1e-6);
+                        } else {
+                            prop_assert_eq!(avx, portable);
+                        }
+                    }
+                }
             }
         }
     }

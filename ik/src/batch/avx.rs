@@ -1,0 +1,378 @@
+//! Sixteen lanes in two AVX registers, for CPUs that have AVX2 (detected at run time).
+//!
+//! `wide` chooses its implementation when it is compiled, so a default x86-64 build gets
+//! `f32x8` as two SSE registers, whatever the CPU: 118 instructions per target for the
+//! kernel, against 40 here. The batch (checks, chunk loop, kernel) is compiled a second time
+//! with AVX2 enabled, on a lane type of AVX intrinsics. Sixteen lanes rather than eight: two
+//! independent chains per operation, so the out-of-order core overlaps the kernel's long
+//! dependency chain (square roots and divisions) of one register with the other's (measured
+//! with the `min_time` example: 7.5 → 5.5 ns per target before the last steps below).
+//!
+//! Safety: every [`F32x16`] operation executes AVX or AVX2 instructions. The type is private
+//! to this module, and its values exist only inside [`solve_batch_avx2`], which
+//! [`solve_batch`] enters only after `is_x86_feature_detected!("avx2")` (and the tests, after
+//! the same check). That is the argument of each `unsafe` block below.
+#![allow(unsafe_code)]
+
+use core::arch::x86_64::*;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+use glam::{Quat, Vec3};
+
+use super::{BatchError, Lanes};
+use crate::{Arm, ArmPose};
+
+/// The batch on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
+pub(super) fn solve_batch(
+    arm: &Arm,
+    targets: &[Vec3],
+    swivels: &[f32],
+    poses: &mut [ArmPose],
+) -> Option<Result<(), BatchError>> {
+    if !std::is_x86_feature_detected!("avx2") {
+        return None;
+    }
+    // SAFETY: the CPU has AVX2, checked just above.
+    Some(unsafe { solve_batch_avx2(arm, targets, swivels, poses) })
+}
+
+/// The batch (its checks too) compiled with AVX2 enabled, `#[inline(always)]` callees included.
+///
+/// # Safety
+///
+/// The CPU must have AVX2.
+#[target_feature(enable = "avx2")]
+unsafe fn solve_batch_avx2(
+    arm: &Arm,
+    targets: &[Vec3],
+    swivels: &[f32],
+    poses: &mut [ArmPose],
+) -> Result<(), BatchError> {
+    super::solve_batch::<F32x16>(arm, targets, swivels, poses)
+}
+
+/// Sixteen `f32` lanes: lanes 0–7 in the first register, 8–15 in the second.
+#[derive(Clone, Copy)]
+struct F32x16([__m256; 2]);
+
+impl F32x16 {
+    #[inline(always)]
+    fn splat(value: f32) -> Self {
+        F32x16(bytemuck::cast([value; 16]))
+    }
+
+    /// `operation` on each register.
+    #[inline(always)]
+    fn map(self, operation: impl Fn(__m256) -> __m256) -> Self {
+        F32x16([operation(self.0[0]), operation(self.0[1])])
+    }
+
+    /// `operation` on each pair of registers.
+    #[inline(always)]
+    fn zip(self, other: Self, operation: impl Fn(__m256, __m256) -> __m256) -> Self {
+        F32x16([operation(self.0[0], other.0[0]), operation(self.0[1], other.0[1])])
+    }
+
+    /// Whether `compare(lane, limit)` holds in any lane.
+    #[inline(always)]
+    fn any<const PREDICATE: i32>(self, limit: f32) -> bool {
+        let limit = F32x16::splat(limit).0[0];
+        // SAFETY: see the module documentation.
+        let mask = |register| unsafe { _mm256_movemask_ps(_mm256_cmp_ps::<PREDICATE>(register, limit)) };
+        (mask(self.0[0]) | mask(self.0[1])) != 0
+    }
+
+    /// The lanes of `self` where `other`'s are NaN, else `value`'s (`f32::max`'s NaN rule).
+    #[inline(always)]
+    fn self_where_nan(self, other: Self, value: Self) -> Self {
+        // SAFETY: see the module documentation.
+        let blend = |i: usize| unsafe {
+            _mm256_blendv_ps(value.0[i], self.0[i], _mm256_cmp_ps::<_CMP_UNORD_Q>(other.0[i], other.0[i]))
+        };
+        F32x16([blend(0), blend(1)])
+    }
+}
+
+macro_rules! lane_wise {
+    ($($Trait:ident $method:ident $intrinsic:ident),*) => {$(
+        impl $Trait for F32x16 {
+            type Output = F32x16;
+            #[inline(always)]
+            fn $method(self, rhs: F32x16) -> F32x16 {
+                // SAFETY: see the module documentation.
+                self.zip(rhs, |a, b| unsafe { $intrinsic(a, b) })
+            }
+        }
+    )*};
+}
+lane_wise!(Add add _mm256_add_ps, Sub sub _mm256_sub_ps, Mul mul _mm256_mul_ps, Div div _mm256_div_ps);
+
+impl Neg for F32x16 {
+    type Output = F32x16;
+    #[inline(always)]
+    fn neg(self) -> F32x16 {
+        self.flip_sign_by(F32x16::splat(-1.0))
+    }
+}
+
+impl cga_core::Scalar for F32x16 {
+    #[inline(always)]
+    fn from_f64(value: f64) -> Self {
+        F32x16::splat(value as f32)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        // SAFETY: see the module documentation.
+        self.map(|a| unsafe { _mm256_sqrt_ps(a) })
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        // SAFETY: see the module documentation.
+        self.zip(F32x16::splat(-0.0), |a, sign| unsafe { _mm256_andnot_ps(sign, a) })
+    }
+    #[inline(always)]
+    fn signum(self) -> Self {
+        F32x16::splat(1.0).flip_sign_by(self)
+    }
+    #[inline(always)]
+    fn sin(self) -> Self {
+        Lanes::sin_cos(self).0
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        Lanes::sin_cos(self).1
+    }
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        // SAFETY: see the module documentation.
+        self.self_where_nan(other, self.zip(other, |a, b| unsafe { _mm256_max_ps(a, b) }))
+    }
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        // SAFETY: see the module documentation.
+        self.self_where_nan(other, self.zip(other, |a, b| unsafe { _mm256_min_ps(a, b) }))
+    }
+    #[inline(always)]
+    fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
+        // SAFETY: see the module documentation.
+        let blend = |i: usize| unsafe {
+            let nonnegative = _mm256_cmp_ps::<_CMP_GE_OQ>(self.0[i], _mm256_setzero_ps());
+            _mm256_blendv_ps(otherwise.0[i], if_nonnegative.0[i], nonnegative)
+        };
+        F32x16([blend(0), blend(1)])
+    }
+}
+
+impl Lanes for F32x16 {
+    const COUNT: usize = 16;
+
+    #[inline(always)]
+    fn gather(targets: &[Vec3], swivels: &[f32]) -> [Self; 4] {
+        let flat: &[f32; 48] = bytemuck::cast_slice(targets).try_into().expect("a chunk of 16");
+        let (low, high) = flat.split_at(24);
+        let (low, high) = (deinterleave(low.try_into().unwrap()), deinterleave(high.try_into().unwrap()));
+        let swivels: &[f32; 16] = swivels.try_into().expect("a chunk of 16");
+        [
+            F32x16([low[0], high[0]]),
+            F32x16([low[1], high[1]]),
+            F32x16([low[2], high[2]]),
+            F32x16(bytemuck::cast(*swivels)),
+        ]
+    }
+
+    #[inline(always)]
+    fn any_less(self, limit: f32) -> bool {
+        self.any::<_CMP_LT_OQ>(limit)
+    }
+
+    #[inline(always)]
+    fn any_at_most(self, limit: f32) -> bool {
+        self.any::<_CMP_LE_OQ>(limit)
+    }
+
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        let [(sin_low, cos_low), (sin_high, cos_high)] = [sin_cos(self.0[0]), sin_cos(self.0[1])];
+        (F32x16([sin_low, sin_high]), F32x16([cos_low, cos_high]))
+    }
+
+    #[inline(always)]
+    fn flip_sign_by(self, sign: Self) -> Self {
+        // SAFETY: see the module documentation.
+        self.zip(sign, |a, sign| unsafe { _mm256_xor_ps(a, _mm256_and_ps(sign, _mm256_set1_ps(-0.0))) })
+    }
+
+    /// A pose is eight floats, one register: an 8×8 transpose of the eight columns per
+    /// register (unpack, shuffle, swap halves), then one store per pose.
+    #[inline(always)]
+    fn scatter(shoulder: [Self; 4], elbow: [Self; 4], poses: &mut [ArmPose]) {
+        let poses: &mut [ArmPose; 16] = poses.try_into().expect("a chunk of 16");
+        let (low, high) = poses.split_at_mut(8);
+        for (half, poses) in [low, high].into_iter().enumerate() {
+            let [r0, r1, r2, r3] = [shoulder[0], shoulder[1], shoulder[2], shoulder[3]].map(|c| c.0[half]);
+            let [r4, r5, r6, r7] = [elbow[0], elbow[1], elbow[2], elbow[3]].map(|c| c.0[half]);
+            // SAFETY: see the module documentation.
+            let rows = unsafe {
+                let (t0, t1) = (_mm256_unpacklo_ps(r0, r1), _mm256_unpackhi_ps(r0, r1));
+                let (t2, t3) = (_mm256_unpacklo_ps(r2, r3), _mm256_unpackhi_ps(r2, r3));
+                let (t4, t5) = (_mm256_unpacklo_ps(r4, r5), _mm256_unpackhi_ps(r4, r5));
+                let (t6, t7) = (_mm256_unpacklo_ps(r6, r7), _mm256_unpackhi_ps(r6, r7));
+                // Lanes k and k + 4 of the shoulder's (s0 … s3) and the elbow's (s4 … s7) rows.
+                let s0 = _mm256_shuffle_ps::<0x44>(t0, t2);
+                let s1 = _mm256_shuffle_ps::<0xEE>(t0, t2);
+                let s2 = _mm256_shuffle_ps::<0x44>(t1, t3);
+                let s3 = _mm256_shuffle_ps::<0xEE>(t1, t3);
+                let s4 = _mm256_shuffle_ps::<0x44>(t4, t6);
+                let s5 = _mm256_shuffle_ps::<0xEE>(t4, t6);
+                let s6 = _mm256_shuffle_ps::<0x44>(t5, t7);
+                let s7 = _mm256_shuffle_ps::<0xEE>(t5, t7);
+                [
+                    _mm256_permute2f128_ps::<0x20>(s0, s4),
+                    _mm256_permute2f128_ps::<0x20>(s1, s5),
+                    _mm256_permute2f128_ps::<0x20>(s2, s6),
+                    _mm256_permute2f128_ps::<0x20>(s3, s7),
+                    _mm256_permute2f128_ps::<0x31>(s0, s4),
+                    _mm256_permute2f128_ps::<0x31>(s1, s5),
+                    _mm256_permute2f128_ps::<0x31>(s2, s6),
+                    _mm256_permute2f128_ps::<0x31>(s3, s7),
+                ]
+            };
+            for (pose, row) in poses.iter_mut().zip(rows) {
+                let [shoulder, elbow]: [Quat; 2] = bytemuck::cast(row);
+                *pose = ArmPose { shoulder, elbow };
+            }
+        }
+    }
+}
+
+/// The x, y and z columns of eight targets' 24 coordinates: three loads of two halves, then
+/// five shuffles (the stride-3 deinterleave of Intel's "3D vector normalization using
+/// 256-bit AVX").
+#[inline(always)]
+fn deinterleave(flat: &[f32; 24]) -> [__m256; 3] {
+    let quarter = |start: usize| -> __m128 { bytemuck::cast(<[f32; 4]>::try_from(&flat[start..start + 4]).unwrap()) };
+    // SAFETY: see the module documentation.
+    unsafe {
+        let halves = |low, high| _mm256_insertf128_ps::<1>(_mm256_castps128_ps256(quarter(low)), quarter(high));
+        let m03 = halves(0, 12); // x0 y0 z0 x1 | x4 y4 z4 x5
+        let m14 = halves(4, 16); // y1 z1 x2 y2 | y5 z5 x6 y6
+        let m25 = halves(8, 20); // z2 x3 y3 z3 | z6 x7 y7 z7
+        let xy = _mm256_shuffle_ps::<0b10_01_11_10>(m14, m25); // x2 y2 x3 y3 | x6 y6 x7 y7
+        let yz = _mm256_shuffle_ps::<0b01_00_10_01>(m03, m14); // y0 z0 y1 z1 | y4 z4 y5 z5
+        let x = _mm256_shuffle_ps::<0b10_00_11_00>(m03, xy);
+        let y = _mm256_shuffle_ps::<0b11_01_10_00>(yz, xy);
+        let z = _mm256_shuffle_ps::<0b11_00_11_01>(yz, m25);
+        [x, y, z]
+    }
+}
+
+/// The sine and cosine of eight lanes: `wide::f32x8::sin_cos`'s algorithm (Agner Fog's vector
+/// class library: the quadrant by rounding, a three-part reduction by π/2, minimax
+/// polynomials), step by step the same operations as `wide`'s non-FMA build, on one AVX
+/// register. (`wide`'s own AVX code exists only in builds with AVX enabled at compile time,
+/// and its SSE code, called from here, is not inlined into the kernel: measured 1 ns per target.)
+#[inline(always)]
+fn sin_cos(angle: __m256) -> (__m256, __m256) {
+    // SAFETY: see the module documentation.
+    unsafe {
+        let splat = |value: f32| _mm256_set1_ps(value);
+        let (add, sub, mul) = (|a, b| _mm256_add_ps(a, b), |a, b| _mm256_sub_ps(a, b), |a, b| _mm256_mul_ps(a, b));
+        let sign_bit = splat(-0.0);
+        let magnitude = _mm256_andnot_ps(sign_bit, angle);
+        // The quadrant, and the angle reduced to [−π/4, π/4] by π/2 in three parts.
+        let y = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(mul(
+            magnitude,
+            splat(2.0 / core::f32::consts::PI),
+        ));
+        // As wide's round_int: quadrants from 2³¹ on saturate to i32::MAX.
+        let saturated = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GE_OQ>(y, splat(2_147_483_648.0)));
+        let quadrant = _mm256_xor_si256(_mm256_cvtps_epi32(y), saturated);
+        let x = sub(magnitude, mul(y, splat(0.785_156_25 * 2.0)));
+        let x = sub(x, mul(y, splat(2.418_756_5e-4 * 2.0)));
+        let x = sub(x, mul(y, splat(3.774_895e-8 * 2.0)));
+        let x2 = mul(x, x);
+        // c0 + c1 x2 + c2 x2², as wide's polynomial_2.
+        let polynomial =
+            |c0: f32, c1: f32, c2: f32| add(mul(mul(x2, x2), splat(c2)), add(mul(x2, splat(c1)), splat(c0)));
+        let sine = add(mul(polynomial(-1.666_665_5e-1, 8.332_161e-3, -1.951_529_6e-4), mul(x, x2)), x);
+        let cosine = add(
+            mul(polynomial(4.166_664_6e-2, -1.388_731_6e-3, 2.443_315_7e-5), mul(x2, x2)),
+            sub(splat(1.0), mul(splat(0.5), x2)),
+        );
+        // Beyond 2²⁵ quadrants the reduction has no digits left: 0 and 1, as wide.
+        let huge = _mm256_castsi256_ps(_mm256_cmpgt_epi32(quadrant, _mm256_set1_epi32(0x0200_0000)));
+        let finite = _mm256_cmp_ps::<_CMP_LT_OQ>(magnitude, splat(f32::INFINITY));
+        let huge = _mm256_and_ps(huge, finite);
+        let sine = _mm256_blendv_ps(sine, _mm256_setzero_ps(), huge);
+        let cosine = _mm256_blendv_ps(cosine, splat(1.0), huge);
+        // Odd quadrants swap sine and cosine; the signs follow the quadrant (and the angle's).
+        let odd = _mm256_castsi256_ps(_mm256_cmpeq_epi32(
+            _mm256_and_si256(quadrant, _mm256_set1_epi32(1)),
+            _mm256_set1_epi32(1),
+        ));
+        let (sine, cosine) = (_mm256_blendv_ps(sine, cosine, odd), _mm256_blendv_ps(cosine, sine, odd));
+        let sine_sign = _mm256_xor_ps(_mm256_castsi256_ps(_mm256_slli_epi32::<30>(quadrant)), angle);
+        let sine = _mm256_xor_ps(sine, _mm256_and_ps(sine_sign, sign_bit));
+        let cosine_sign = _mm256_slli_epi32::<30>(_mm256_and_si256(
+            _mm256_add_epi32(quadrant, _mm256_set1_epi32(1)),
+            _mm256_set1_epi32(2),
+        ));
+        let cosine = _mm256_xor_ps(cosine, _mm256_castsi256_ps(cosine_sign));
+        // sin and cos of ±∞ and NaN are NaN.
+        let nan = splat(f32::NAN);
+        (_mm256_blendv_ps(nan, sine, finite), _mm256_blendv_ps(nan, cosine, finite))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Sixteen lanes out and back, and `wide`'s `sin_cos` for every angle, compared bit for bit
+    /// (to 2 ulp where `wide` fuses its multiply-adds, in builds with FMA enabled).
+    #[target_feature(enable = "avx2")]
+    unsafe fn compare_sin_cos_with_wide(angles: &[f32; 16]) {
+        let lanes = F32x16(bytemuck::cast(*angles));
+        let (sine, cosine) = Lanes::sin_cos(lanes);
+        let (sine, cosine): ([f32; 16], [f32; 16]) = (bytemuck::cast(sine.0), bytemuck::cast(cosine.0));
+        for (half, angles) in angles.chunks(8).enumerate() {
+            let (wide_sine, wide_cosine) = wide::f32x8::from(<[f32; 8]>::try_from(angles).unwrap()).sin_cos();
+            let expected = wide_sine.to_array().into_iter().zip(wide_cosine.to_array());
+            for (lane, (wide_sine, wide_cosine)) in expected.enumerate() {
+                let (sine, cosine) = (sine[8 * half + lane], cosine[8 * half + lane]);
+                let angle = angles[lane];
+                for (ours, theirs) in [(sine, wide_sine), (cosine, wide_cosine)] {
+                    if cfg!(target_feature = "fma") {
+                        let close = (ours - theirs).abs() <= 2.0 * f32::EPSILON * theirs.abs().max(1e-30);
+                        assert!(close || ours.to_bits() == theirs.to_bits(), "{angle}: {ours} vs {theirs}");
+                    } else {
+                        assert_eq!(ours.to_bits(), theirs.to_bits(), "{angle}: {ours} vs {theirs}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn sin_cos_is_wides() {
+        if !std::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: the AVX lanes are not used, nothing to compare");
+            return;
+        }
+        let mut angles: Vec<f32> = (-4000..4000).map(|i| i as f32 * 0.0123).collect();
+        let quarter = core::f32::consts::FRAC_PI_4;
+        angles.extend((-64..64).flat_map(|k| {
+            let edge = k as f32 * quarter;
+            [edge, f32::from_bits(edge.to_bits() + 1), f32::from_bits(edge.to_bits().saturating_sub(1))]
+        }));
+        angles.extend([0.0, -0.0, 1e-40, -1e-40, f32::MIN_POSITIVE, 1e4, -3e7, 5e7, 3.5e9, -1e20, f32::MAX]);
+        angles.extend([f32::INFINITY, f32::NEG_INFINITY, f32::NAN, -f32::NAN]);
+        while angles.len() % 16 != 0 {
+            angles.push(0.5);
+        }
+        for chunk in angles.chunks(16) {
+            // SAFETY: the CPU has AVX2, checked above.
+            unsafe { compare_sin_cos_with_wide(chunk.try_into().unwrap()) };
+        }
+    }
+}
