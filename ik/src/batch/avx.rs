@@ -73,7 +73,8 @@ impl F32x16 {
         F32x16([operation(self.0[0], other.0[0]), operation(self.0[1], other.0[1])])
     }
 
-    /// Whether `compare(lane, limit)` holds in any lane.
+    /// Whether the comparison `PREDICATE` (a `_CMP_*` constant) of a lane with `limit` holds in
+    /// any lane.
     #[inline(always)]
     fn any<const PREDICATE: i32>(self, limit: f32) -> bool {
         let limit = F32x16::splat(limit).0[0];
