@@ -43,7 +43,7 @@ impl Arm {
     /// pose equals `solve`'s up to rounding (the swivel's sine and cosine come from `wide`'s
     /// vectorised `sin_cos`, not from the standard library's).
     ///
-    /// Sixteen lanes in AVX registers where the CPU has AVX (detected at run time, so a
+    /// Sixteen lanes in AVX registers where the CPU has AVX2 (detected at run time, so a
     /// default build gets them), otherwise eight lanes of `wide::f32x8`.
     ///
     /// All targets are checked first; on the first one `solve` would reject, nothing is
@@ -164,12 +164,13 @@ fn solve_chunks<L: Lanes>(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &
 #[inline(always)]
 fn solve_chunk<L: Lanes>(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) {
     let unit = arm.unit();
+    let splat = |value: f32| L::from_f64(value.into());
     let [x, y, z, swivel] = L::gather(targets, swivels);
     // In units of L1 + L2, by the same two multiplications as `solve`.
-    let (prescale, inverse_scale) = (L::from_f64(unit.prescale.into()), L::from_f64(unit.inverse_scale.into()));
+    let (prescale, inverse_scale) = (splat(unit.prescale), splat(unit.inverse_scale));
     let (x, y, z) = (x * prescale * inverse_scale, y * prescale * inverse_scale, z * prescale * inverse_scale);
     let d = (x * x + y * y + z * z).sqrt();
-    let inverse_d = L::from_f64(1.0) / d;
+    let inverse_d = splat(1.0) / d;
     let (x, y, z) = (x * inverse_d, y * inverse_d, z * inverse_d);
     // A wrist at the shoulder or a target on the Z axis (rare): the chunk is solved lane by
     // lane by `solve` itself, so the lanes need no selects for them.
@@ -177,7 +178,6 @@ fn solve_chunk<L: Lanes>(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &m
         return solve_each(arm, targets, swivels, poses);
     }
     let (sin, cos) = swivel.sin_cos();
-    let splat = |value: f32| L::from_f64(value.into());
     let (qs, qe, _) = solve_arm(d, x, y, z, splat(unit.l1), splat(unit.l2), splat(unit.delta), cos, sin);
     // Back to quaternions, w ≥ 0: the kernel returns the rotors' reverses, whose
     // (e23, e31, e12, scalar) are (x, y, z, w); qe's w is ≥ 0, and the shoulder's every sign
