@@ -1,19 +1,26 @@
-//! Single `cga!` products between named types against the same product on the dense
-//! `Multivector`: what specialisation and symbolic zero-dropping buy per operation.
+//! Single `cga!` products between named types against the same product on a general-purpose
+//! run-time multivector (the `clifford` crate's `Multivector<f64, Conformal3>`, the same
+//! orthonormal basis): what specialisation and symbolic zero-dropping buy per operation.
 //!
 //! `cargo bench -p benches --bench products`
 
 use std::hint::black_box;
 
 use cga_core::{cga, Circle, Multivector, Rotor, Sphere, Vector};
+use clifford::signature::Conformal3;
 use criterion::{criterion_group, criterion_main, Criterion};
+
+/// A named value as `clifford`'s run-time multivector (both index blades by bitmask).
+fn dense(x: impl Into<Multivector<f64>>) -> clifford::algebra::Multivector<f64, Conformal3> {
+    clifford::algebra::Multivector::from_coeffs(&x.into().coefficients)
+}
 
 fn products(c: &mut Criterion) {
     let s1 = Sphere::new(0.3f64, -1.2, 0.8, 0.4);
     let s2 = Sphere::new(1.0f64, 0.5, -0.2, -0.7);
     let r = Rotor::new(0.8f64, 0.36, -0.48, 0.0);
     let v = Vector::new(1.0f64, 2.0, 3.0);
-    let (m1, m2, mr, mv) = (Multivector::from(s1), Multivector::from(s2), Multivector::from(r), Multivector::from(v));
+    let (m1, m2, mr, mv) = (dense(s1), dense(s2), dense(r), dense(v));
     let mut group = c.benchmark_group("products_f64");
     group.bench_function("sphere ^ sphere / cga", |b| {
         b.iter(|| {
@@ -48,7 +55,9 @@ fn products(c: &mut Criterion) {
             inner
         })
     });
-    group.bench_function("sphere << sphere / dense", |b| b.iter(|| (black_box(m1) << black_box(m2)).scalar_part()));
+    group.bench_function("sphere << sphere / dense", |b| {
+        b.iter(|| black_box(m1).left_contract(&black_box(m2)).scalar_part())
+    });
     group.finish();
 }
 

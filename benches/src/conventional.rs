@@ -10,15 +10,13 @@ macro_rules! conventional {
         pub mod $module {
             use glam::{$Mat3, $Quat, $Vec3};
 
-            /// The pose and the shoulder's joint angles (Z, Y, X Euler angles, as IKAN returns them).
+            /// The pose.
             #[derive(Clone, Copy, Debug)]
             pub struct Solution {
                 /// The shoulder's rotation.
                 pub shoulder: $Quat,
                 /// The elbow's rotation about +X.
                 pub elbow: $Quat,
-                /// The shoulder's joint angles.
-                pub joint_angles: [$t; 3],
             }
 
             /// Solves a reachable target `pw` with the given swivel for the arm `l1`, `l2`.
@@ -50,15 +48,7 @@ macro_rules! conventional {
                 let x = if x.length_squared() > 1e-12 * l2 * l2 { x.normalize() } else { u.cross(n) };
                 let y = z.cross(x);
                 let matrix = $Mat3::from_cols(x, y, z);
-                // Joint angles of R = Rz(θ1) Ry(θ2) Rx(θ3).
-                let theta2 = (-matrix.x_axis.z).clamp(-1.0, 1.0).asin();
-                let theta1 = matrix.x_axis.y.atan2(matrix.x_axis.x);
-                let theta3 = matrix.y_axis.z.atan2(matrix.z_axis.z);
-                Solution {
-                    shoulder: $Quat::from_mat3(&matrix),
-                    elbow: $Quat::from_rotation_x(theta4),
-                    joint_angles: [theta1, theta2, theta3],
-                }
+                Solution { shoulder: $Quat::from_mat3(&matrix), elbow: $Quat::from_rotation_x(theta4) }
             }
         }
     };

@@ -1,15 +1,23 @@
 //! The solvers the benchmarks compare with `ik` (all with `ik`'s conventions, all checked by
-//! `tests/agree.rs` to give the same poses), and the benchmarks' fixed inputs.
+//! `tests/agree.rs` to give the same poses), the benchmarks' fixed inputs, and the one timing
+//! loop everything is measured with.
 //!
+//! - [`peers`]: the list of every timed implementation, and the peer each stands for.
+//! - [`timing`]: how they are timed — every pose of every run is written and consumed.
 //! - [`conventional`]: the IKAN way — law of cosines, the elbow circle's frame, the shoulder
-//!   as a rotation matrix, joint angles with `acos`/`atan2`, then matrix → quaternion.
+//!   as a rotation matrix, then matrix → quaternion.
 //! - [`glam_by_hand`]: the same geometry as careful vector algebra with glam.
-//! - [`dense_ga`]: the `ik` block's algorithm on the dense run-time [`cga_core::Multivector`].
+//! - [`clifford_types`]: the `ik` block's algorithm on the `clifford` crate's generated CGA
+//!   types (Gaigen 2's role in the paper).
+//! - [`dense_ga`]: the same on `clifford`'s run-time 32-blade multivector.
 #![forbid(unsafe_code)]
 
+pub mod clifford_types;
 pub mod conventional;
 pub mod dense_ga;
 pub mod glam_by_hand;
+pub mod peers;
+pub mod timing;
 
 use glam::{DVec3, Vec3};
 
@@ -42,11 +50,22 @@ impl SplitMix64 {
 /// assert!(swivels.iter().all(|s| s.abs() <= std::f64::consts::PI));
 /// ```
 pub fn inputs_f64() -> (Vec<DVec3>, Vec<f64>) {
+    many_inputs_f64(TARGETS)
+}
+
+/// `count` targets and swivels from the same seeded stream (the first [`TARGETS`] of them are
+/// [`inputs_f64`]'s).
+///
+/// ```
+/// let (many, _) = benches::many_inputs_f64(2000);
+/// assert_eq!(&many[..benches::TARGETS], &benches::inputs_f64().0[..]);
+/// ```
+pub fn many_inputs_f64(count: usize) -> (Vec<DVec3>, Vec<f64>) {
     let mut random = SplitMix64(2006);
     let (min, max) = ((L1 - L2).abs(), L1 + L2);
-    let mut targets = Vec::with_capacity(TARGETS);
-    let mut swivels = Vec::with_capacity(TARGETS);
-    while targets.len() < TARGETS {
+    let mut targets = Vec::with_capacity(count);
+    let mut swivels = Vec::with_capacity(count);
+    while targets.len() < count {
         let direction = DVec3::new(random.next_f64(), random.next_f64(), random.next_f64()) * 2.0 - 1.0;
         let (radius_cubed, swivel) = (random.next_f64(), random.next_f64());
         if direction.length_squared() > 1.0 || direction.length_squared() < 1e-6 {
@@ -65,6 +84,15 @@ pub fn inputs_f64() -> (Vec<DVec3>, Vec<f64>) {
 /// assert_eq!(benches::inputs_f32().0.len(), benches::TARGETS);
 /// ```
 pub fn inputs_f32() -> (Vec<Vec3>, Vec<f32>) {
-    let (targets, swivels) = inputs_f64();
+    many_inputs_f32(TARGETS)
+}
+
+/// [`many_inputs_f64`] in f32.
+///
+/// ```
+/// assert_eq!(benches::many_inputs_f32(100_000).0.len(), 100_000);
+/// ```
+pub fn many_inputs_f32(count: usize) -> (Vec<Vec3>, Vec<f32>) {
+    let (targets, swivels) = many_inputs_f64(count);
     (targets.iter().map(|t| t.as_vec3()).collect(), swivels.iter().map(|&s| s as f32).collect())
 }

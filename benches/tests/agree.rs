@@ -1,8 +1,12 @@
 //! Every benchmarked implementation solves the benchmark's inputs correctly — forward
-//! kinematics closes — and agrees with `ik`, before anything is timed.
+//! kinematics closes — and agrees with `ik`, before anything is timed. They are walked through
+//! the same list and the same whole-slice interface the timing code uses
+//! ([`benches::peers`]), and every pose each one writes is checked, so an implementation that
+//! is timed is checked, and one that skipped part of its output would fail here.
 
-use benches::{conventional, dense_ga, glam_by_hand, inputs_f32, inputs_f64, L1, L2};
-use glam::{DQuat, DVec3, Quat};
+use benches::timing::Visitor;
+use benches::{inputs_f32, inputs_f64, peers, L1, L2};
+use glam::{DQuat, DVec3, Quat, Vec3};
 use ik::{Arm, ArmPose, DArm, DArmPose};
 
 fn angle(a: DQuat, b: DQuat) -> f64 {
@@ -10,58 +14,98 @@ fn angle(a: DQuat, b: DQuat) -> f64 {
     2.0 * relative.xyz().length().atan2(relative.w.abs())
 }
 
-/// FK closes for the pose, and it is `ik`'s pose.
-fn check_f64(name: &str, arm: &DArm, target: DVec3, swivel: f64, shoulder: DQuat, elbow: DQuat) {
-    let pose = DArmPose { shoulder, elbow };
-    let (_, wrist) = arm.forward(&pose);
-    assert!(
-        wrist.distance(target) < 1e-9 * (L1 + L2),
-        "{name}: wrist error {:e} at {target:?}",
-        wrist.distance(target)
-    );
-    let reference = arm.solve(target, swivel).unwrap();
-    assert!(angle(shoulder, reference.shoulder) < 1e-7, "{name}: shoulder {shoulder:?} vs ik {:?}", reference.shoulder);
-    assert!(angle(elbow, reference.elbow) < 1e-7, "{name}: elbow {elbow:?} vs ik {:?}", reference.elbow);
+/// Checks each implementation's poses in f64: FK closes, and they are `ik`'s poses.
+struct CheckF64 {
+    arm: DArm,
+    targets: Vec<DVec3>,
+    swivels: Vec<f64>,
+    names: Vec<&'static str>,
 }
+
+impl Visitor<DVec3, f64, DArmPose> for CheckF64 {
+    fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[DVec3], &[f64], &mut [DArmPose])) {
+        let mut poses = vec![DArmPose { shoulder: DQuat::NAN, elbow: DQuat::NAN }; self.targets.len()];
+        solve_all(&self.targets, &self.swivels, &mut poses);
+        for ((&target, &swivel), pose) in self.targets.iter().zip(&self.swivels).zip(&poses) {
+            let (_, wrist) = self.arm.forward(pose);
+            let error = wrist.distance(target);
+            assert!(error < 1e-9 * (L1 + L2), "{name}: wrist error {error:e} at {target:?}");
+            let reference = self.arm.solve(target, swivel).unwrap();
+            assert!(angle(pose.shoulder, reference.shoulder) < 1e-7, "{name}: {pose:?} vs ik {reference:?}");
+            assert!(angle(pose.elbow, reference.elbow) < 1e-7, "{name}: {pose:?} vs ik {reference:?}");
+        }
+        self.names.push(name);
+    }
+}
+
+/// The same in f32, to f32's bounds.
+struct CheckF32 {
+    arm: Arm,
+    targets: Vec<Vec3>,
+    swivels: Vec<f32>,
+    names: Vec<&'static str>,
+}
+
+impl Visitor<Vec3, f32, ArmPose> for CheckF32 {
+    fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[Vec3], &[f32], &mut [ArmPose])) {
+        let mut poses = vec![ArmPose { shoulder: Quat::NAN, elbow: Quat::NAN }; self.targets.len()];
+        solve_all(&self.targets, &self.swivels, &mut poses);
+        let reach = self.arm.upper_arm() + self.arm.forearm();
+        for ((&target, &swivel), pose) in self.targets.iter().zip(&self.swivels).zip(&poses) {
+            let (_, wrist) = self.arm.forward(pose);
+            let error = wrist.distance(target);
+            assert!(error < 1e-5 * reach, "{name}: wrist error {error:e} at {target:?}");
+            let reference = self.arm.solve(target, swivel).unwrap();
+            let (shoulder, elbow) = (pose.shoulder.as_dquat(), pose.elbow.as_dquat());
+            assert!(angle(shoulder, reference.shoulder.as_dquat()) < 1e-3, "{name}: {pose:?} vs ik {reference:?}");
+            assert!(angle(elbow, reference.elbow.as_dquat()) < 1e-3, "{name}: {pose:?} vs ik {reference:?}");
+        }
+        self.names.push(name);
+    }
+}
+
+/// The names every precision's list must hold (the README's table).
+const EXPECTED: [&str; 6] = ["cga", "cga_batch", "conventional", "glam_by_hand", "clifford_types", "dense_ga"];
 
 #[test]
 fn every_implementation_solves_the_f64_inputs_like_ik() {
-    let arm = DArm::new(L1, L2).unwrap();
-    let basis = dense_ga::Basis::new();
     let (targets, swivels) = inputs_f64();
-    for (&target, &swivel) in targets.iter().zip(&swivels) {
-        let c = conventional::double::solve(L1, L2, target, swivel);
-        check_f64("conventional", &arm, target, swivel, c.shoulder, c.elbow);
-        let (s, e) = glam_by_hand::double::solve(L1, L2, target, swivel);
-        check_f64("glam_by_hand", &arm, target, swivel, s, e);
-        let (s, e) = dense_ga::solve(&basis, L1, L2, target.to_array(), swivel);
-        check_f64("dense_ga", &arm, target, swivel, DQuat::from_array(s), DQuat::from_array(e));
+    let mut check = CheckF64 { arm: DArm::new(L1, L2).unwrap(), targets, swivels, names: Vec::new() };
+    peers::each_f64(L1, L2, &mut check);
+    for name in EXPECTED.iter().filter(|&&name| name != "cga_batch") {
+        assert!(check.names.contains(name), "{name} is not in the f64 list");
     }
 }
 
 #[test]
 fn every_implementation_solves_the_f32_inputs_like_ik() {
     let (l1, l2) = (L1 as f32, L2 as f32);
-    let arm = Arm::new(l1, l2).unwrap();
-    let basis = dense_ga::Basis::new();
     let (targets, swivels) = inputs_f32();
-    let mut batch = vec![ArmPose { shoulder: Quat::IDENTITY, elbow: Quat::IDENTITY }; targets.len()];
-    arm.solve_many(&targets, &swivels, &mut batch).unwrap();
-    for ((&target, &swivel), batched) in targets.iter().zip(&swivels).zip(&batch) {
-        let reference = arm.solve(target, swivel).unwrap();
-        let c = conventional::single::solve(l1, l2, target, swivel);
-        let (gs, ge) = glam_by_hand::single::solve(l1, l2, target, swivel);
-        let (ds, de) = dense_ga::solve(&basis, l1, l2, target.to_array(), swivel);
-        for (name, shoulder, elbow) in [
-            ("conventional", c.shoulder, c.elbow),
-            ("glam_by_hand", gs, ge),
-            ("dense_ga", Quat::from_array(ds), Quat::from_array(de)),
-            ("cga_batch", batched.shoulder, batched.elbow),
+    let mut check = CheckF32 { arm: Arm::new(l1, l2).unwrap(), targets, swivels, names: Vec::new() };
+    peers::each_f32(l1, l2, &mut check);
+    assert_eq!(check.names, EXPECTED);
+}
+
+/// The files that time or profile implementations have no loop of their own: they only pick a
+/// visitor from `benches::timing` and hand it to `benches::peers`, so the whole-output
+/// consumption of `timing::run_once` cannot be bypassed by a new benchmark row.
+#[test]
+fn no_timing_loop_outside_the_timing_module() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    for file in ["benches/ik.rs", "examples/min_time.rs", "examples/profile_solve.rs"] {
+        let source = std::fs::read_to_string(format!("{root}/{file}")).unwrap();
+        for pattern in [
+            "b.iter(",
+            "iter_batched",
+            "Instant",
+            "for (",
+            "for _",
+            "while ",
+            ".bench_function",
+            ".solve(",
+            ".solve_many(",
         ] {
-            let (_, wrist) = arm.forward(&ArmPose { shoulder, elbow });
-            assert!(wrist.distance(target) < 1e-5 * (l1 + l2), "{name}: {:e}", wrist.distance(target));
-            assert!(angle(shoulder.as_dquat(), reference.shoulder.as_dquat()) < 1e-3, "{name} shoulder at {target:?}");
-            assert!(angle(elbow.as_dquat(), reference.elbow.as_dquat()) < 1e-3, "{name} elbow at {target:?}");
+            assert!(!source.contains(pattern), "{file} contains `{pattern}`: time through benches::timing instead");
         }
     }
 }

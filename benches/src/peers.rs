@@ -1,0 +1,69 @@
+//! Every implementation the benchmarks time, in one list per precision: the benchmarks, the
+//! `min_time` and `profile_solve` examples and `tests/agree.rs` all walk these lists, so what
+//! is timed is exactly what is checked.
+//!
+//! | name | the peer it stands for |
+//! |---|---|
+//! | `cga` | `ik::Arm::solve`: this project's `cga!` expansion plus input checks |
+//! | `cga_batch` | `Arm::solve_many` / `DArm::solve_many`: the same expansion on SIMD lanes |
+//! | `conventional` | the IKAN way (law of cosines, circle frame, matrix → quaternion): what an animation system ships |
+//! | `glam_by_hand` | the same geometry as careful vector algebra with glam |
+//! | `clifford_types` | the paper's algorithm on the `clifford` crate's generated CGA types: Gaigen 2's role |
+//! | `dense_ga` | the same on `clifford`'s run-time 32-blade `Multivector`: a generic GA library |
+
+use glam::{DQuat, DVec3, Quat, Vec3};
+use ik::{Arm, ArmPose, DArm, DArmPose};
+
+use crate::timing::{per_target, Visitor};
+use crate::{clifford_types, conventional, dense_ga, glam_by_hand};
+
+macro_rules! peers {
+    ($each:ident, $batch:ident, $t:ident, $Vec3:ident, $Quat:ident, $Arm:ident, $Pose:ident, $precision:ident) => {
+        /// Hands every implementation in this precision to `visitor`, for the arm `l1`, `l2`
+        /// (give them through `black_box`: as constants, the baselines inlined into a timing
+        /// loop would fold `L1²`, `L1·L2`, … at compile time, which `Arm`, built at run time
+        /// like any user's arm, cannot).
+        pub fn $each(l1: $t, l2: $t, visitor: &mut impl Visitor<$Vec3, $t, $Pose>) {
+            let arm = $Arm::new(l1, l2).expect("a valid arm");
+            let pose = |(shoulder, elbow): ([$t; 4], [$t; 4])| $Pose {
+                shoulder: $Quat::from_array(shoulder),
+                elbow: $Quat::from_array(elbow),
+            };
+            visitor.visit("cga", per_target(|t, s| arm.solve(t, s).expect("a reachable target")));
+            $batch(&arm, visitor);
+            visitor.visit(
+                "conventional",
+                per_target(|t, s| {
+                    let solution = conventional::$precision::solve(l1, l2, t, s);
+                    $Pose { shoulder: solution.shoulder, elbow: solution.elbow }
+                }),
+            );
+            visitor.visit(
+                "glam_by_hand",
+                per_target(|t, s| {
+                    let (shoulder, elbow) = glam_by_hand::$precision::solve(l1, l2, t, s);
+                    $Pose { shoulder, elbow }
+                }),
+            );
+            visitor.visit(
+                "clifford_types",
+                per_target(|t: $Vec3, s| pose(clifford_types::solve(l1, l2, t.to_array(), s))),
+            );
+            let basis = dense_ga::Basis::<$t>::new();
+            visitor.visit("dense_ga", per_target(|t: $Vec3, s| pose(dense_ga::solve(&basis, l1, l2, t.to_array(), s))));
+        }
+    };
+}
+
+/// `cga_batch`, where there is one.
+fn batch_f32(arm: &Arm, visitor: &mut impl Visitor<Vec3, f32, ArmPose>) {
+    visitor.visit("cga_batch", |t: &[Vec3], s: &[f32], p: &mut [ArmPose]| {
+        arm.solve_many(t, s, p).expect("reachable targets")
+    });
+}
+
+/// Not yet.
+fn batch_f64(_: &DArm, _: &mut impl Visitor<DVec3, f64, DArmPose>) {}
+
+peers!(each_f32, batch_f32, f32, Vec3, Quat, Arm, ArmPose, single);
+peers!(each_f64, batch_f64, f64, DVec3, DQuat, DArm, DArmPose, double);

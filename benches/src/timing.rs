@@ -1,0 +1,140 @@
+//! The one way anything is timed here: every implementation solves a whole slice of targets
+//! into a slice of poses, and every timed run hands all of those poses to `black_box`.
+//!
+//! Why: the solvers are `#[inline]`, so a loop that reads one component of each pose (say
+//! `pose.shoulder.w`) lets LLVM delete the work behind the other seven. Here no timing loop is
+//! written anywhere else: `benches/ik.rs`, `examples/min_time.rs` and
+//! `examples/profile_solve.rs` only choose which [`Visitor`] to hand to
+//! [`crate::peers`], and `tests/agree.rs` checks, through the same [`Visitor`] interface,
+//! every pose that each listed implementation writes (and that none of those files
+//! has a timing loop of its own).
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use criterion::measurement::WallTime;
+use criterion::BenchmarkGroup;
+
+/// Receives every implementation of one precision, one after the other, each as a function
+/// that solves `targets[i]`, `swivels[i]` into `poses[i]` for every `i`.
+pub trait Visitor<V, S, P> {
+    /// One implementation, called `name` in the tables.
+    fn visit(&mut self, name: &'static str, solve_all: impl FnMut(&[V], &[S], &mut [P]));
+}
+
+/// A one-target solver as a whole-slice one: every pose is written to memory, and each input
+/// goes through `black_box` (so nothing about the inputs is known to the optimiser).
+///
+/// ```
+/// let mut solve_all = benches::timing::per_target(|t: f32, s: f32| t + s);
+/// let mut out = [0.0; 2];
+/// solve_all(&[1.0, 2.0], &[10.0, 20.0], &mut out);
+/// assert_eq!(out, [11.0, 22.0]);
+/// ```
+#[inline(always)]
+pub fn per_target<V: Copy, S: Copy, P>(solve: impl Fn(V, S) -> P) -> impl FnMut(&[V], &[S], &mut [P]) {
+    move |targets, swivels, poses| {
+        for ((pose, &target), &swivel) in poses.iter_mut().zip(targets).zip(swivels) {
+            *pose = solve(black_box(target), black_box(swivel));
+        }
+    }
+}
+
+/// One timed run: every target solved, then every pose given to `black_box` (so none of them
+/// can be left uncomputed).
+///
+/// ```
+/// let mut out = [0u32; 3];
+/// benches::timing::run_once(&mut |t: &[u32], s: &[u32], p: &mut [u32]| p.copy_from_slice(t), &[1, 2, 3], &[0; 3], &mut out);
+/// assert_eq!(out, [1, 2, 3]);
+/// ```
+#[inline(always)]
+pub fn run_once<V, S, P>(
+    solve_all: &mut impl FnMut(&[V], &[S], &mut [P]),
+    targets: &[V],
+    swivels: &[S],
+    poses: &mut [P],
+) {
+    solve_all(black_box(targets), black_box(swivels), poses);
+    black_box(&*poses);
+}
+
+/// A [`Visitor`] that adds a criterion benchmark per implementation to `group`, over the given
+/// inputs (whose count is the group's throughput).
+pub struct Criterion<'g, 'c, 'i, V, S, P> {
+    /// The group the benchmarks go into.
+    pub group: &'g mut BenchmarkGroup<'c, WallTime>,
+    /// The targets every implementation solves.
+    pub targets: &'i [V],
+    /// Their swivel angles.
+    pub swivels: &'i [S],
+    /// Where the poses go (as many as targets).
+    pub poses: Vec<P>,
+}
+
+impl<V, S, P> Visitor<V, S, P> for Criterion<'_, '_, '_, V, S, P> {
+    fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[V], &[S], &mut [P])) {
+        let (targets, swivels, poses) = (self.targets, self.swivels, &mut self.poses);
+        self.group.bench_function(name, |b| b.iter(|| run_once(&mut solve_all, targets, swivels, poses)));
+    }
+}
+
+/// A [`Visitor`] that keeps the fastest of `runs` timed runs of each implementation whose
+/// name is in `selected` (all if it is empty): steadier than a mean on a shared machine.
+pub struct MinTime<'i, V, S, P> {
+    /// How many timed runs per implementation.
+    pub runs: usize,
+    /// The implementations to time (by name); empty for all.
+    pub selected: Vec<String>,
+    /// The targets.
+    pub targets: &'i [V],
+    /// Their swivel angles.
+    pub swivels: &'i [S],
+    /// Where the poses go.
+    pub poses: Vec<P>,
+    /// Each timed implementation's name and its fastest run, in nanoseconds per target.
+    pub best: Vec<(&'static str, f64)>,
+}
+
+impl<V, S, P> Visitor<V, S, P> for MinTime<'_, V, S, P> {
+    fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[V], &[S], &mut [P])) {
+        if !self.selected.is_empty() && !self.selected.iter().any(|s| s == name) {
+            return;
+        }
+        let mut best = Duration::MAX;
+        for _ in 0..self.runs {
+            let start = Instant::now();
+            run_once(&mut solve_all, self.targets, self.swivels, &mut self.poses);
+            best = best.min(start.elapsed());
+        }
+        self.best.push((name, best.as_secs_f64() * 1e9 / self.targets.len().max(1) as f64));
+    }
+}
+
+/// A [`Visitor`] that runs the implementation called `name` `runs` times and no other (for
+/// `valgrind --tool=callgrind`, whose instruction counts are stable on a shared machine).
+pub struct Repeat<'i, V, S, P> {
+    /// The implementation to run.
+    pub name: String,
+    /// How many runs.
+    pub runs: usize,
+    /// The targets.
+    pub targets: &'i [V],
+    /// Their swivel angles.
+    pub swivels: &'i [S],
+    /// Where the poses go.
+    pub poses: Vec<P>,
+    /// Whether `name` was found.
+    pub found: bool,
+}
+
+impl<V, S, P> Visitor<V, S, P> for Repeat<'_, V, S, P> {
+    fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[V], &[S], &mut [P])) {
+        if name == self.name {
+            self.found = true;
+            for _ in 0..self.runs {
+                run_once(&mut solve_all, self.targets, self.swivels, &mut self.poses);
+            }
+        }
+    }
+}
