@@ -4,9 +4,11 @@
 //! time per solve (`Throughput::Elements`). Every run writes every pose and consumes them all
 //! ([`benches::timing`]).
 //!
+//! The parallel rows solve 100 000 targets per run.
+//!
 //! `cargo bench -p benches --bench ik`
 
-use benches::{inputs_f32, inputs_f64, peers, timing, L1, L2, TARGETS};
+use benches::{inputs_f32, inputs_f64, many_inputs_f32, peers, timing, L1, L2, TARGETS};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use glam::{DQuat, Quat};
 use ik::{ArmPose, DArmPose};
@@ -31,6 +33,23 @@ fn ik_f64(c: &mut Criterion) {
     group.finish();
 }
 
+/// How many targets the parallel rows solve per run.
+const MANY: usize = 100_000;
+
+fn ik_parallel_f32(c: &mut Criterion) {
+    let (targets, swivels) = many_inputs_f32(MANY);
+    let mut group = c.benchmark_group("ik_parallel_f32");
+    group.throughput(Throughput::Elements(MANY as u64));
+    let poses = vec![ArmPose { shoulder: Quat::NAN, elbow: Quat::NAN }; MANY];
+    let (l1, l2) = std::hint::black_box((L1 as f32, L2 as f32));
+    peers::each_parallel_f32(
+        l1,
+        l2,
+        &mut timing::Criterion { group: &mut group, targets: &targets, swivels: &swivels, poses },
+    );
+    group.finish();
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .warm_up_time(std::time::Duration::from_millis(500))
@@ -38,5 +57,5 @@ fn config() -> Criterion {
         .sample_size(30)
 }
 
-criterion_group! { name = benches; config = config(); targets = ik_f32, ik_f64 }
+criterion_group! { name = benches; config = config(); targets = ik_f32, ik_f64, ik_parallel_f32 }
 criterion_main!(benches);

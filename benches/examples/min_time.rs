@@ -5,10 +5,11 @@
 //! loop as the benchmark ([`benches::peers`], [`benches::timing`]).
 //!
 //! `cargo build --release -p benches --example min_time`, then
-//! `target/release/examples/min_time f32 cga` (a precision, then names from the peers' list,
-//! comma-separated; none for all).
+//! `target/release/examples/min_time f32 cga` (`f32`, `f64`, or `parallel` for the f32 batch
+//! on 100 000 targets and 1, 2 and all threads; then names from the peers' lists,
+//! comma-separated, none for all).
 
-use benches::{inputs_f32, inputs_f64, peers, timing, L1, L2};
+use benches::{inputs_f32, inputs_f64, many_inputs_f32, peers, timing, L1, L2};
 use glam::{DQuat, Quat};
 use ik::{ArmPose, DArmPose};
 
@@ -36,7 +37,16 @@ fn main() {
             peers::each_f64(l1, l2, &mut visitor);
             visitor.best
         }
-        other => panic!("precision {other:?}: f32 or f64"),
+        "parallel" => {
+            let (targets, swivels) = many_inputs_f32(100_000);
+            let poses = vec![ArmPose { shoulder: Quat::NAN, elbow: Quat::NAN }; targets.len()];
+            let mut visitor =
+                timing::MinTime { runs: 200, selected, targets: &targets, swivels: &swivels, poses, best: Vec::new() };
+            let (l1, l2) = std::hint::black_box((L1 as f32, L2 as f32));
+            peers::each_parallel_f32(l1, l2, &mut visitor);
+            visitor.best
+        }
+        other => panic!("{other:?}: f32, f64 or parallel"),
     };
     let line: Vec<String> = best.iter().map(|(name, time)| format!("{name} {time:.1}")).collect();
     println!("{}", line.join("  "));

@@ -6,6 +6,7 @@
 //! |---|---|
 //! | `cga` | `ik::Arm::solve`: this project's `cga!` expansion plus input checks |
 //! | `cga_batch` | `Arm::solve_many` / `DArm::solve_many`: the same expansion on SIMD lanes |
+//! | `cga_par_N` | `Arm::solve_many_par` in a rayon pool of N threads (`all`: every core), on many targets |
 //! | `conventional` | the IKAN way (law of cosines, circle frame, matrix → quaternion): what an animation system ships |
 //! | `glam_by_hand` | the same geometry as careful vector algebra with glam |
 //! | `clifford_types` | the paper's algorithm on the `clifford` crate's generated CGA types: Gaigen 2's role |
@@ -18,7 +19,7 @@ use crate::timing::{per_target, Visitor};
 use crate::{clifford_types, conventional, dense_ga, glam_by_hand};
 
 macro_rules! peers {
-    ($each:ident, $batch:ident, $t:ident, $Vec3:ident, $Quat:ident, $Arm:ident, $Pose:ident, $precision:ident) => {
+    ($each:ident, $t:ident, $Vec3:ident, $Quat:ident, $Arm:ident, $Pose:ident, $precision:ident) => {
         /// Hands every implementation in this precision to `visitor`, for the arm `l1`, `l2`
         /// (give them through `black_box`: as constants, the baselines inlined into a timing
         /// loop would fold `L1²`, `L1·L2`, … at compile time, which `Arm`, built at run time
@@ -30,7 +31,9 @@ macro_rules! peers {
                 elbow: $Quat::from_array(elbow),
             };
             visitor.visit("cga", per_target(|t, s| arm.solve(t, s).expect("a reachable target")));
-            $batch(&arm, visitor);
+            visitor.visit("cga_batch", |t: &[$Vec3], s: &[$t], p: &mut [$Pose]| {
+                arm.solve_many(t, s, p).expect("reachable targets")
+            });
             visitor.visit(
                 "conventional",
                 per_target(|t, s| {
@@ -55,15 +58,21 @@ macro_rules! peers {
     };
 }
 
-/// `cga_batch`, where there is one.
-fn batch_f32(arm: &Arm, visitor: &mut impl Visitor<Vec3, f32, ArmPose>) {
+peers!(each_f32, f32, Vec3, Quat, Arm, ArmPose, single);
+peers!(each_f64, f64, DVec3, DQuat, DArm, DArmPose, double);
+
+/// The f32 batch on many targets: `solve_many` on one thread, then `solve_many_par` in rayon
+/// pools of 1 and 2 threads and of every core (`cga_par_1`, `cga_par_2`, `cga_par_all`).
+pub fn each_parallel_f32(l1: f32, l2: f32, visitor: &mut impl Visitor<Vec3, f32, ArmPose>) {
+    let arm = Arm::new(l1, l2).expect("a valid arm");
     visitor.visit("cga_batch", |t: &[Vec3], s: &[f32], p: &mut [ArmPose]| {
         arm.solve_many(t, s, p).expect("reachable targets")
     });
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    for (name, threads) in [("cga_par_1", 1), ("cga_par_2", 2), ("cga_par_all", cores)] {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool");
+        visitor.visit(name, |t: &[Vec3], s: &[f32], p: &mut [ArmPose]| {
+            pool.install(|| arm.solve_many_par(t, s, p)).expect("reachable targets")
+        });
+    }
 }
-
-/// Not yet.
-fn batch_f64(_: &DArm, _: &mut impl Visitor<DVec3, f64, DArmPose>) {}
-
-peers!(each_f32, batch_f32, f32, Vec3, Quat, Arm, ArmPose, single);
-peers!(each_f64, batch_f64, f64, DVec3, DQuat, DArm, DArmPose, double);

@@ -5,7 +5,7 @@
 //! is timed is checked, and one that skipped part of its output would fail here.
 
 use benches::timing::Visitor;
-use benches::{inputs_f32, inputs_f64, peers, L1, L2};
+use benches::{inputs_f32, inputs_f64, many_inputs_f32, peers, L1, L2};
 use glam::{DQuat, DVec3, Quat, Vec3};
 use ik::{Arm, ArmPose, DArm, DArmPose};
 
@@ -72,9 +72,7 @@ fn every_implementation_solves_the_f64_inputs_like_ik() {
     let (targets, swivels) = inputs_f64();
     let mut check = CheckF64 { arm: DArm::new(L1, L2).unwrap(), targets, swivels, names: Vec::new() };
     peers::each_f64(L1, L2, &mut check);
-    for name in EXPECTED.iter().filter(|&&name| name != "cga_batch") {
-        assert!(check.names.contains(name), "{name} is not in the f64 list");
-    }
+    assert_eq!(check.names, EXPECTED);
 }
 
 #[test]
@@ -84,6 +82,15 @@ fn every_implementation_solves_the_f32_inputs_like_ik() {
     let mut check = CheckF32 { arm: Arm::new(l1, l2).unwrap(), targets, swivels, names: Vec::new() };
     peers::each_f32(l1, l2, &mut check);
     assert_eq!(check.names, EXPECTED);
+}
+
+#[test]
+fn the_parallel_batch_solves_many_inputs_like_ik() {
+    let (l1, l2) = (L1 as f32, L2 as f32);
+    let (targets, swivels) = many_inputs_f32(100_000);
+    let mut check = CheckF32 { arm: Arm::new(l1, l2).unwrap(), targets, swivels, names: Vec::new() };
+    peers::each_parallel_f32(l1, l2, &mut check);
+    assert_eq!(check.names, ["cga_batch", "cga_par_1", "cga_par_2", "cga_par_all"]);
 }
 
 /// The files that time or profile implementations have no loop of their own: they only pick a

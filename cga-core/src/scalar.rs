@@ -77,11 +77,9 @@ macro_rules! float_scalar {
             }
             #[inline(always)]
             fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
-                if self >= 0.0 {
-                    if_nonnegative
-                } else {
-                    otherwise
-                }
+                // A conditional move, not a branch: a block computes both sides anyway, and a
+                // sign that follows the data (an elbow bent beyond 90° or not) mispredicts.
+                core::hint::select_unpredictable(self >= 0.0, if_nonnegative, otherwise)
             }
         }
     };
@@ -90,6 +88,55 @@ macro_rules! float_scalar {
 float_scalar!(f32);
 float_scalar!(f64);
 
+/// `Scalar` for a `wide` lane type, lane by lane (with the `wide` feature).
+macro_rules! wide_scalar {
+    ($(#[$doc:meta])* $lanes:ident, $t:ident) => {
+        $(#[$doc])*
+        #[cfg(feature = "wide")]
+        impl Scalar for wide::$lanes {
+            #[inline(always)]
+            fn from_f64(value: f64) -> Self {
+                wide::$lanes::splat(value as $t)
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                wide::$lanes::sqrt(self)
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                wide::$lanes::abs(self)
+            }
+            #[inline(always)]
+            fn signum(self) -> Self {
+                // ±1 with the sign bit of each lane, so −0 gives −1 as `signum` does.
+                let sign_bit = self & wide::$lanes::splat(-0.0);
+                wide::$lanes::ONE | sign_bit
+            }
+            #[inline(always)]
+            fn sin(self) -> Self {
+                self.sin_cos().0
+            }
+            #[inline(always)]
+            fn cos(self) -> Self {
+                self.sin_cos().1
+            }
+            #[inline(always)]
+            fn max(self, other: Self) -> Self {
+                wide::$lanes::max(self, other)
+            }
+            #[inline(always)]
+            fn min(self, other: Self) -> Self {
+                wide::$lanes::min(self, other)
+            }
+            #[inline(always)]
+            fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
+                self.simd_ge(wide::$lanes::ZERO).bitselect(if_nonnegative, otherwise)
+            }
+        }
+    };
+}
+
+wide_scalar!(
 /// Eight `f32` lanes: a `cga!` block over `f32x8` solves eight inputs per call (with the
 /// `wide` feature).
 ///
@@ -102,44 +149,20 @@ float_scalar!(f64);
 /// assert_eq!(squared.to_array()[1], 12.0);
 /// # }
 /// ```
-#[cfg(feature = "wide")]
-impl Scalar for wide::f32x8 {
-    #[inline(always)]
-    fn from_f64(value: f64) -> Self {
-        wide::f32x8::splat(value as f32)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        wide::f32x8::sqrt(self)
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        wide::f32x8::abs(self)
-    }
-    #[inline(always)]
-    fn signum(self) -> Self {
-        // ±1 with the sign bit of each lane, so −0 gives −1 as `f32::signum` does.
-        let sign_bit = self & wide::f32x8::splat(-0.0);
-        wide::f32x8::ONE | sign_bit
-    }
-    #[inline(always)]
-    fn sin(self) -> Self {
-        self.sin_cos().0
-    }
-    #[inline(always)]
-    fn cos(self) -> Self {
-        self.sin_cos().1
-    }
-    #[inline(always)]
-    fn max(self, other: Self) -> Self {
-        wide::f32x8::max(self, other)
-    }
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        wide::f32x8::min(self, other)
-    }
-    #[inline(always)]
-    fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
-        self.simd_ge(wide::f32x8::ZERO).bitselect(if_nonnegative, otherwise)
-    }
-}
+    f32x8, f32
+);
+
+wide_scalar!(
+/// Four `f64` lanes, likewise (with the `wide` feature).
+///
+/// ```
+/// # #[cfg(feature = "wide")] {
+/// use cga_core::{cga, Scalar};
+/// use wide::f64x4;
+/// let x = f64x4::from([1.0, 2.0, 3.0, 4.0]);
+/// let squared: f64x4 = cga! { let p = up(x, x, x); -2.0 * (p << e0) };
+/// assert_eq!(squared.to_array()[3], 48.0);
+/// # }
+/// ```
+    f64x4, f64
+);

@@ -39,6 +39,7 @@
 mod batch;
 mod core;
 mod error;
+mod sin_cos;
 mod solver;
 
 pub use crate::core::EXPANSION;

@@ -27,7 +27,8 @@ pub(crate) struct UnitArm<T> {
 macro_rules! arm_solver {
     (
         $Arm:ident, $Pose:ident, $Pose7:ident, $solve:ident, $t:ident, $Vec3:ident, $Quat:ident,
-        tolerance: $tolerance:expr, zero_wrist: $zero_wrist:expr, axis: $axis:expr, min_ratio: $min_ratio:expr
+        tolerance: $tolerance:expr, zero_wrist: $zero_wrist:expr, axis: $axis:expr, min_ratio: $min_ratio:expr,
+        sin_cos: $sin_cos:path, sin_cos_limit: $sin_cos_limit:expr
     ) => {
         /// An arm: the upper arm `L1` from the shoulder (at the origin) to the elbow, and the
         /// forearm `L2` from the elbow to the wrist.
@@ -97,9 +98,9 @@ macro_rules! arm_solver {
         }
 
         /// How close to the shoulder a wrist counts as at it, in units of `L1 + L2`.
-        pub(crate) const ZERO_WRIST: $t = $zero_wrist;
+        const ZERO_WRIST: $t = $zero_wrist;
         /// How close to the Z axis a target counts as on it (relative to its distance).
-        pub(crate) const AXIS: $t = $axis;
+        const AXIS: $t = $axis;
 
         /// The rotation taking `+Y` onto `+Z` (a quarter turn about +X).
         fn turn() -> $Quat {
@@ -240,12 +241,6 @@ macro_rules! arm_solver {
                 squared >= self.unit.inside && squared <= self.unit.outside && swivel.is_finite()
             }
 
-            /// The lengths in units of `L1 + L2`, and how targets are scaled to them.
-            #[allow(dead_code)] // by the f32 batch only
-            pub(crate) fn unit(&self) -> UnitArm<$t> {
-                self.unit
-            }
-
             /// Like [`Self::solve`], but a target out of reach is moved along its ray to the
             /// nearest reachable distance (IKAN's behaviour). Still an error: non-finite
             /// input, and `pw = 0` when `L1 ≠ L2` (the ray has no direction).
@@ -336,7 +331,9 @@ macro_rules! arm_solver {
             #[inline(always)]
             fn kernel(&self, d: $t, n: $Vec3, swivel: $t, turned: bool) -> $Pose {
                 let UnitArm { l1, l2, delta, .. } = self.unit;
-                let (sin, cos) = swivel.sin_cos();
+                // Inline polynomials (no libm call, nothing spilled around it); the library
+                // for angles beyond their range.
+                let (sin, cos) = if swivel.abs() <= $sin_cos_limit { $sin_cos(swivel) } else { swivel.sin_cos() };
                 let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, cos, sin);
                 // The kernel returns the rotors' reverses, unit up to rounding: their (e23, e31,
                 // e12, scalar) are the quaternions' (x, y, z, w); qe's w is ≥ 0, and the
@@ -438,6 +435,37 @@ macro_rules! arm_solver {
             }
         }
 
+        impl crate::batch::BatchArm for $Arm {
+            type Scalar = $t;
+            type Vec3 = $Vec3;
+            type Pose = $Pose;
+            const ZERO_WRIST: $t = ZERO_WRIST;
+            const AXIS: $t = AXIS;
+            const SIN_COS_LIMIT: $t = $sin_cos_limit;
+            #[inline(always)]
+            fn certainly_valid(&self, pw: $Vec3, swivel: $t) -> bool {
+                $Arm::certainly_valid(self, pw, swivel)
+            }
+            fn check(&self, pw: $Vec3, swivel: $t) -> Result<(), IkError> {
+                $Arm::check(self, pw, swivel)
+            }
+            #[inline(always)]
+            fn unit(&self) -> UnitArm<$t> {
+                self.unit
+            }
+            fn padding(&self) -> $Vec3 {
+                let (min, max) = self.reach();
+                $Vec3::X * (0.5 * (min + max))
+            }
+            #[inline]
+            fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
+                $Arm::solve_reachable(self, pw, swivel)
+            }
+            fn unset() -> $Pose {
+                $Pose { shoulder: $Quat::IDENTITY, elbow: $Quat::IDENTITY }
+            }
+        }
+
         /// A distance as `f64` for [`IkError`], by its shortest decimal form (so an f32 `0.1`
         /// reads `0.1`, not `0.10000000149011612`).
         fn widen(x: $t) -> f64 {
@@ -469,14 +497,16 @@ macro_rules! arm_solver {
     };
 }
 
-pub(crate) mod single {
+mod single {
     use super::*;
-    arm_solver!(Arm, ArmPose, ArmPose7, solve, f32, Vec3, Quat, tolerance: 16.0 * f32::EPSILON, zero_wrist: 1e-7, axis: 1e-12, min_ratio: 1e-4);
+    arm_solver!(Arm, ArmPose, ArmPose7, solve, f32, Vec3, Quat, tolerance: 16.0 * f32::EPSILON, zero_wrist: 1e-7, axis: 1e-12, min_ratio: 1e-4,
+        sin_cos: crate::sin_cos::sin_cos_f32, sin_cos_limit: crate::sin_cos::F32_LIMIT);
 }
 
 mod double {
     use super::*;
-    arm_solver!(DArm, DArmPose, DArmPose7, solve_f64, f64, DVec3, DQuat, tolerance: 16.0 * f64::EPSILON, zero_wrist: 1e-13, axis: 1e-30, min_ratio: 1e-10);
+    arm_solver!(DArm, DArmPose, DArmPose7, solve_f64, f64, DVec3, DQuat, tolerance: 16.0 * f64::EPSILON, zero_wrist: 1e-13, axis: 1e-30, min_ratio: 1e-10,
+        sin_cos: crate::sin_cos::sin_cos_f64, sin_cos_limit: crate::sin_cos::F64_LIMIT);
 }
 
 pub use double::{solve_f64, DArm, DArmPose, DArmPose7};

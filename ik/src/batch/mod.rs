@@ -1,20 +1,23 @@
 //! Many targets per call: the same `cga!` kernel on SIMD lanes, a chunk of targets at a time.
 //!
-//! The chunk loop is written once, over [`Lanes`]; its instances are `wide::f32x8` (any
-//! target; SSE2 on a default x86-64 build) and, chosen at run time, sixteen lanes in two AVX
-//! registers ([`avx`]) where the CPU has AVX.
+//! The chunk loop is written once, over [`Lanes`], for both precisions (an arm of either is a
+//! [`BatchArm`]). Its instances are `wide::f32x8` and `wide::f64x4` (any target; SSE2 on a
+//! default x86-64 build) and, chosen at run time where the CPU has AVX2, sixteen `f32` or
+//! eight `f64` lanes in two AVX registers ([`avx`]).
 
 use core::fmt;
 
 use cga_core::Scalar;
-use glam::{Quat, Vec3};
+use glam::{DVec3, Vec3};
 
 use crate::core::solve_arm;
-use crate::solver::single::{AXIS, ZERO_WRIST};
-use crate::{Arm, ArmPose, IkError};
+use crate::solver::UnitArm;
+use crate::{Arm, ArmPose, DArm, DArmPose, IkError};
 
 #[cfg(target_arch = "x86_64")]
 mod avx;
+#[cfg(feature = "rayon")]
+mod parallel;
 mod portable;
 
 /// The most lanes any [`Lanes`] type has (the padded last chunk's buffer size).
@@ -37,11 +40,49 @@ impl fmt::Display for BatchError {
 
 impl std::error::Error for BatchError {}
 
+/// What the batch needs of an arm, the same for [`Arm`] and [`DArm`] (implemented beside
+/// them, in `solver.rs`).
+pub(crate) trait BatchArm {
+    /// `f32` or `f64`.
+    type Scalar: Copy + Default + Into<f64> + core::ops::Neg<Output = Self::Scalar>;
+    /// `Vec3` or `DVec3`.
+    type Vec3: Copy;
+    /// `ArmPose` or `DArmPose`.
+    type Pose: Copy;
+    /// How close to the shoulder a wrist counts as at it (units of `L1 + L2`).
+    const ZERO_WRIST: Self::Scalar;
+    /// How close to the Z axis a direction counts as on it.
+    const AXIS: Self::Scalar;
+    /// The largest swivel angle whose sine and cosine the lanes compute (beyond it, the
+    /// scalar solver's library call).
+    const SIN_COS_LIMIT: Self::Scalar;
+    /// True when `check` certainly accepts the target (false says nothing).
+    fn certainly_valid(&self, pw: Self::Vec3, swivel: Self::Scalar) -> bool;
+    /// `solve`'s checks of a target.
+    fn check(&self, pw: Self::Vec3, swivel: Self::Scalar) -> Result<(), IkError>;
+    /// The lengths in units of `L1 + L2`, and how targets are scaled to them.
+    fn unit(&self) -> UnitArm<Self::Scalar>;
+    /// A reachable target, to pad the last chunk with.
+    fn padding(&self) -> Self::Vec3;
+    /// The pose of a reachable target, as `solve` computes it.
+    fn solve_reachable(&self, pw: Self::Vec3, swivel: Self::Scalar) -> Self::Pose;
+    /// A placeholder pose.
+    fn unset() -> Self::Pose;
+}
+
+/// The lengths of the three slices agree.
+fn assert_lengths(targets: usize, swivels: usize, poses: usize) {
+    assert!(
+        targets == swivels && targets == poses,
+        "solve_many: {targets} targets, {swivels} swivels and {poses} poses"
+    );
+}
+
 impl Arm {
     /// Solves `targets[i]` with `swivels[i]` into `poses[i]`, several at a time in SIMD lanes:
     /// the same `cga!` expansion as [`Arm::solve`], instantiated for a SIMD lane type, so every
-    /// pose equals `solve`'s up to rounding (the swivel's sine and cosine come from `wide`'s
-    /// vectorised `sin_cos`, not from the standard library's).
+    /// pose equals `solve`'s (bit for bit in builds without FMA: the lanes' sine and cosine
+    /// are `solve`'s polynomials).
     ///
     /// Sixteen lanes in AVX registers where the CPU has AVX2 (detected at run time, so a
     /// default build gets them), otherwise eight lanes of `wide::f32x8`.
@@ -66,49 +107,100 @@ impl Arm {
     /// # Ok::<(), ik::IkError>(())
     /// ```
     pub fn solve_many(&self, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) -> Result<(), BatchError> {
-        assert!(
-            targets.len() == swivels.len() && targets.len() == poses.len(),
-            "solve_many: {} targets, {} swivels and {} poses",
-            targets.len(),
-            swivels.len(),
-            poses.len()
-        );
+        assert_lengths(targets.len(), swivels.len(), poses.len());
         #[cfg(target_arch = "x86_64")]
-        if let Some(result) = avx::solve_batch(self, targets, swivels, poses) {
+        if let Some(result) = avx::solve_batch_f32(self, targets, swivels, poses) {
             return result;
         }
         solve_batch::<wide::f32x8>(self, targets, swivels, poses)
     }
 }
 
+impl DArm {
+    /// Solves `targets[i]` with `swivels[i]` into `poses[i]` on SIMD lanes, as
+    /// [`Arm::solve_many`] does in f32: the same `cga!` expansion as [`DArm::solve`], the same
+    /// poses (bit for bit in builds without FMA), the same checks first.
+    ///
+    /// Eight lanes in two AVX registers where the CPU has AVX2 (detected at run time),
+    /// otherwise four lanes of `wide::f64x4`.
+    ///
+    /// # Panics
+    ///
+    /// If the three slices differ in length.
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// let arm = ik::DArm::new(1.4, 1.3)?;
+    /// let targets = [DVec3::new(1.1, 1.1, 1.1), DVec3::new(0.0, 0.5, 2.0), DVec3::X];
+    /// let mut poses = [ik::DArmPose { shoulder: glam::DQuat::IDENTITY, elbow: glam::DQuat::IDENTITY }; 3];
+    /// arm.solve_many(&targets, &[0.0, 1.0, -1.0], &mut poses).unwrap();
+    /// assert_eq!(poses[1], arm.solve(targets[1], 1.0)?);
+    /// let error = arm.solve_many(&[DVec3::X, DVec3::splat(9.0)], &[0.0, 0.0], &mut poses[..2]).unwrap_err();
+    /// assert_eq!(error.index, 1);
+    /// # Ok::<(), ik::IkError>(())
+    /// ```
+    pub fn solve_many(&self, targets: &[DVec3], swivels: &[f64], poses: &mut [DArmPose]) -> Result<(), BatchError> {
+        assert_lengths(targets.len(), swivels.len(), poses.len());
+        #[cfg(target_arch = "x86_64")]
+        if let Some(result) = avx::solve_batch_f64(self, targets, swivels, poses) {
+            return result;
+        }
+        solve_batch::<wide::f64x4>(self, targets, swivels, poses)
+    }
+}
+
+/// The scalar type of a lane type's arm.
+type ScalarOf<L> = <<L as Lanes>::Arm as BatchArm>::Scalar;
+/// Its vector type.
+type Vec3Of<L> = <<L as Lanes>::Arm as BatchArm>::Vec3;
+/// Its pose type.
+type PoseOf<L> = <<L as Lanes>::Arm as BatchArm>::Pose;
+
 /// The whole batch on lanes `L`: checked, then solved chunk by chunk.
 #[inline(always)]
 fn solve_batch<L: Lanes>(
-    arm: &Arm,
-    targets: &[Vec3],
-    swivels: &[f32],
-    poses: &mut [ArmPose],
+    arm: &L::Arm,
+    targets: &[Vec3Of<L>],
+    swivels: &[ScalarOf<L>],
+    poses: &mut [PoseOf<L>],
 ) -> Result<(), BatchError> {
-    // Every target is checked before anything is written, as `solve` checks it: the same
-    // squared-length fast accept, and `check` itself near the shell's edge (or where |pw|²
-    // under- or overflows), so the batch accepts exactly what `solve` accepts.
-    // First without a branch per target (LLVM vectorises it), then exactly, if needed.
-    let all_valid =
-        targets.iter().zip(swivels).fold(true, |all, (&target, &swivel)| all & arm.certainly_valid(target, swivel));
-    if !all_valid {
-        first_error(arm, targets, swivels)?;
-    }
+    check_batch(arm, targets, swivels, 0)?;
     solve_chunks::<L>(arm, targets, swivels, poses);
     Ok(())
+}
+
+/// Every target checked as `solve` checks it: the same squared-length fast accept, and
+/// `check` itself near the shell's edge (or where |pw|² under- or overflows), so the batch
+/// accepts exactly what `solve` accepts. First without a branch per target (LLVM vectorises
+/// it), then exactly, if needed. Errors name `offset` + the index in `targets`.
+#[inline(always)]
+fn check_batch<A: BatchArm>(
+    arm: &A,
+    targets: &[A::Vec3],
+    swivels: &[A::Scalar],
+    offset: usize,
+) -> Result<(), BatchError> {
+    let all_valid =
+        targets.iter().zip(swivels).fold(true, |all, (&target, &swivel)| all & arm.certainly_valid(target, swivel));
+    if all_valid {
+        Ok(())
+    } else {
+        first_error(arm, targets, swivels, offset)
+    }
 }
 
 /// The first target `solve` would reject, if any.
 #[cold]
 #[inline(never)]
-fn first_error(arm: &Arm, targets: &[Vec3], swivels: &[f32]) -> Result<(), BatchError> {
+fn first_error<A: BatchArm>(
+    arm: &A,
+    targets: &[A::Vec3],
+    swivels: &[A::Scalar],
+    offset: usize,
+) -> Result<(), BatchError> {
     for (index, (&target, &swivel)) in targets.iter().zip(swivels).enumerate() {
         if !arm.certainly_valid(target, swivel) {
-            arm.check(target, swivel).map_err(|error| BatchError { index, error })?;
+            arm.check(target, swivel).map_err(|error| BatchError { index: offset + index, error })?;
         }
     }
     Ok(())
@@ -117,30 +209,32 @@ fn first_error(arm: &Arm, targets: &[Vec3], swivels: &[f32]) -> Result<(), Batch
 /// A SIMD lane type the batch runs the kernel on: the `cga!` block's arithmetic
 /// ([`Scalar`]), and what the chunk loop needs around it.
 trait Lanes: Scalar {
+    /// The arm (and so the precision) the lanes solve for.
+    type Arm: BatchArm;
     /// Targets per chunk (at most [`MAX_LANES`]).
     const COUNT: usize;
     /// The x, y, z and swivel columns of `COUNT` targets.
-    fn gather(targets: &[Vec3], swivels: &[f32]) -> [Self; 4];
+    fn gather(targets: &[Vec3Of<Self>], swivels: &[ScalarOf<Self>]) -> [Self; 4];
     /// Whether any lane is below `limit`.
-    fn any_less(self, limit: f32) -> bool;
+    fn any_less(self, limit: ScalarOf<Self>) -> bool;
     /// Whether any lane is at most `limit`.
-    fn any_at_most(self, limit: f32) -> bool;
-    /// The sine and cosine of every lane.
+    fn any_at_most(self, limit: ScalarOf<Self>) -> bool;
+    /// The sine and cosine of every lane (lanes of magnitude at most
+    /// [`BatchArm::SIN_COS_LIMIT`]).
     fn sin_cos(self) -> (Self, Self);
     /// Each lane with its sign bit flipped where `sign`'s lane is negative (`-0` included).
     fn flip_sign_by(self, sign: Self) -> Self;
     /// Lane i of the shoulder's and the elbow's `(x, y, z, w)` columns into `poses[i]`
     /// (`COUNT` poses).
-    fn scatter(shoulder: [Self; 4], elbow: [Self; 4], poses: &mut [ArmPose]);
+    fn scatter(shoulder: [Self; 4], elbow: [Self; 4], poses: &mut [PoseOf<Self>]);
 }
 
 /// Every target, `L::COUNT` at a time; the last chunk is padded with a reachable target.
 #[inline(always)]
-fn solve_chunks<L: Lanes>(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) {
-    let (min, max) = arm.reach();
-    let mut padded_targets = [Vec3::X * 0.5 * (min + max); MAX_LANES];
-    let mut padded_swivels = [0.0; MAX_LANES];
-    let mut padded_poses = [ArmPose { shoulder: Quat::IDENTITY, elbow: Quat::IDENTITY }; MAX_LANES];
+fn solve_chunks<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[ScalarOf<L>], poses: &mut [PoseOf<L>]) {
+    let mut padded_targets = [arm.padding(); MAX_LANES];
+    let mut padded_swivels = [ScalarOf::<L>::default(); MAX_LANES];
+    let mut padded_poses = [L::Arm::unset(); MAX_LANES];
     for start in (0..targets.len()).step_by(L::COUNT) {
         let end = targets.len().min(start + L::COUNT);
         let full = end - start == L::COUNT;
@@ -162,19 +256,23 @@ fn solve_chunks<L: Lanes>(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &
 
 /// One chunk of `L::COUNT` valid targets.
 #[inline(always)]
-fn solve_chunk<L: Lanes>(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) {
+fn solve_chunk<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[ScalarOf<L>], poses: &mut [PoseOf<L>]) {
     let unit = arm.unit();
-    let splat = |value: f32| L::from_f64(value.into());
+    let splat = |value: ScalarOf<L>| L::from_f64(value.into());
     let [x, y, z, swivel] = L::gather(targets, swivels);
     // In units of L1 + L2, by the same two multiplications as `solve`.
     let (prescale, inverse_scale) = (splat(unit.prescale), splat(unit.inverse_scale));
     let (x, y, z) = (x * prescale * inverse_scale, y * prescale * inverse_scale, z * prescale * inverse_scale);
     let d = (x * x + y * y + z * z).sqrt();
-    let inverse_d = splat(1.0) / d;
+    let inverse_d = L::from_f64(1.0) / d;
     let (x, y, z) = (x * inverse_d, y * inverse_d, z * inverse_d);
-    // A wrist at the shoulder or a target on the Z axis (rare): the chunk is solved lane by
-    // lane by `solve` itself, so the lanes need no selects for them.
-    if d.any_less(ZERO_WRIST) || x.abs().max(y.abs()).any_at_most(AXIS) {
+    // A wrist at the shoulder, a target on the Z axis or a swivel beyond the lanes' sine
+    // (rare): the chunk is solved lane by lane by `solve` itself, so the lanes need no
+    // selects for them.
+    if d.any_less(L::Arm::ZERO_WRIST)
+        || x.abs().max(y.abs()).any_at_most(L::Arm::AXIS)
+        || (-swivel.abs()).any_less(-L::Arm::SIN_COS_LIMIT)
+    {
         return solve_each(arm, targets, swivels, poses);
     }
     let (sin, cos) = swivel.sin_cos();
@@ -190,7 +288,7 @@ fn solve_chunk<L: Lanes>(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &m
 /// A chunk with a rare lane, target by target.
 #[cold]
 #[inline(never)]
-fn solve_each(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) {
+fn solve_each<A: BatchArm>(arm: &A, targets: &[A::Vec3], swivels: &[A::Scalar], poses: &mut [A::Pose]) {
     for ((pose, &target), &swivel) in poses.iter_mut().zip(targets).zip(swivels) {
         *pose = arm.solve_reachable(target, swivel);
     }
@@ -199,6 +297,7 @@ fn solve_each(arm: &Arm, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::Quat;
     use proptest::prelude::*;
 
     fn angle(a: Quat, b: Quat) -> f32 {
@@ -251,7 +350,7 @@ mod tests {
                 let mut portable = vec![unset; targets.len()];
                 let mut lanes = vec![unset; targets.len()];
                 solve_batch::<wide::f32x8>(&arm, &targets, &swivels, &mut portable).unwrap();
-                if avx::solve_batch(&arm, &targets, &swivels, &mut lanes).is_some() {
+                if avx::solve_batch_f32(&arm, &targets, &swivels, &mut lanes).is_some() {
                     for (avx, portable) in lanes.iter().zip(&portable) {
                         if cfg!(target_feature = "fma") {
                             prop_assert!(angle(avx.shoulder, portable.shoulder) < 1e-6);
@@ -261,6 +360,32 @@ mod tests {
                         }
                     }
                 }
+            }
+        }
+    }
+
+    /// The portable f64 lanes (`wide::f64x4`, which the AVX-less CPUs run) give `solve`'s
+    /// poses, exactly where `wide` does not fuse multiply-adds; odd counts pad the last chunk.
+    #[test]
+    fn the_portable_f64_lanes_are_single_solves() {
+        let arm = DArm::new(1.4, 0.9).unwrap();
+        let targets: Vec<DVec3> = (0..37)
+            .map(|i| {
+                let t = i as f64 * 0.77;
+                DVec3::new(t.sin(), t.cos(), (2.0 * t).sin()).normalize() * (0.6 + 1.6 * (0.5 + 0.5 * (1.3 * t).cos()))
+            })
+            .chain([DVec3::Z, DVec3::new(1e-20, 0.0, -1.0)])
+            .collect();
+        let swivels: Vec<f64> = (0..targets.len()).map(|i| (i as f64 - 20.0) * 0.4).collect();
+        let unset = DArmPose { shoulder: glam::DQuat::IDENTITY, elbow: glam::DQuat::IDENTITY };
+        let mut poses = vec![unset; targets.len()];
+        solve_batch::<wide::f64x4>(&arm, &targets, &swivels, &mut poses).unwrap();
+        for ((&target, &swivel), pose) in targets.iter().zip(&swivels).zip(&poses) {
+            let single = arm.solve(target, swivel).unwrap();
+            if cfg!(target_feature = "fma") {
+                assert!(pose.shoulder.abs_diff_eq(single.shoulder, 1e-12), "{target}");
+            } else {
+                assert_eq!(*pose, single, "{target}");
             }
         }
     }

@@ -1,13 +1,14 @@
-//! Eight lanes of `wide::f32x8`: any target (SSE2 on a default x86-64 build, NEON on
-//! aarch64, plain arrays elsewhere).
+//! `wide`'s lane types: eight `f32` lanes of `f32x8` and four `f64` lanes of `f64x4`, on any
+//! target (SSE2 on a default x86-64 build, NEON on aarch64, plain arrays elsewhere).
 
-use glam::{Quat, Vec3};
-use wide::{f32x4, f32x8};
+use glam::{DQuat, DVec3, Quat, Vec3};
+use wide::{f32x4, f32x8, f64x4};
 
 use super::Lanes;
-use crate::ArmPose;
+use crate::{Arm, ArmPose, DArm, DArmPose};
 
 impl Lanes for f32x8 {
+    type Arm = Arm;
     const COUNT: usize = 8;
 
     #[inline(always)]
@@ -66,6 +67,54 @@ impl Lanes for f32x8 {
                     elbow: Quat::from_array(elbow.to_array()),
                 };
             }
+        }
+    }
+}
+
+impl Lanes for f64x4 {
+    type Arm = DArm;
+    const COUNT: usize = 4;
+
+    #[inline(always)]
+    fn gather(targets: &[DVec3], swivels: &[f64]) -> [Self; 4] {
+        let (targets, swivels): (&[DVec3; 4], &[f64; 4]) =
+            (targets.try_into().expect("a chunk of 4"), swivels.try_into().expect("a chunk of 4"));
+        [
+            f64x4::from(core::array::from_fn(|lane| targets[lane].x)),
+            f64x4::from(core::array::from_fn(|lane| targets[lane].y)),
+            f64x4::from(core::array::from_fn(|lane| targets[lane].z)),
+            f64x4::from(*swivels),
+        ]
+    }
+
+    #[inline(always)]
+    fn any_less(self, limit: f64) -> bool {
+        self.simd_lt(f64x4::splat(limit)).any()
+    }
+
+    #[inline(always)]
+    fn any_at_most(self, limit: f64) -> bool {
+        self.simd_le(f64x4::splat(limit)).any()
+    }
+
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f64x4::sin_cos(self)
+    }
+
+    #[inline(always)]
+    fn flip_sign_by(self, sign: Self) -> Self {
+        self ^ (sign & f64x4::splat(-0.0))
+    }
+
+    #[inline(always)]
+    fn scatter(shoulder: [Self; 4], elbow: [Self; 4], poses: &mut [DArmPose]) {
+        let (shoulder, elbow) = (shoulder.map(f64x4::to_array), elbow.map(f64x4::to_array));
+        for (lane, pose) in poses.iter_mut().enumerate() {
+            *pose = DArmPose {
+                shoulder: DQuat::from_array(core::array::from_fn(|c| shoulder[c][lane])),
+                elbow: DQuat::from_array(core::array::from_fn(|c| elbow[c][lane])),
+            };
         }
     }
 }

@@ -1,170 +1,23 @@
-//! Sixteen lanes in two AVX registers, for CPUs that have AVX2 (detected at run time).
-//!
-//! `wide` chooses its implementation when it is compiled, so a default x86-64 build gets
-//! `f32x8` as two SSE registers, whatever the CPU: 118 instructions per target for the
-//! kernel, against 40 here. The batch (checks, chunk loop, kernel) is compiled a second time
-//! with AVX2 enabled, on a lane type of AVX intrinsics. Sixteen lanes rather than eight: two
-//! independent chains per operation, so the out-of-order core overlaps the kernel's long
-//! dependency chain (square roots and divisions) of one register with the other's (measured
-//! with the `min_time` example: 7.5 → 5.5 ns per target before the last steps below).
-//!
-//! Safety: every [`F32x16`] operation executes AVX or AVX2 instructions. The type is private
-//! to this module, and its values exist only inside [`solve_batch_avx2`], which
-//! [`solve_batch`] enters only after `is_x86_feature_detected!("avx2")` (and the tests, after
-//! the same check). That is the argument of each `unsafe` block below.
-#![allow(unsafe_code)]
+//! Sixteen `f32` lanes in two AVX registers (see the parent module for the safety argument).
 
 use core::arch::x86_64::*;
-use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use glam::{Quat, Vec3};
 
-use super::{BatchError, Lanes};
+use super::avx_lanes;
+use crate::batch::Lanes;
 use crate::{Arm, ArmPose};
 
-/// The batch on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
-pub(super) fn solve_batch(
-    arm: &Arm,
-    targets: &[Vec3],
-    swivels: &[f32],
-    poses: &mut [ArmPose],
-) -> Option<Result<(), BatchError>> {
-    if !std::is_x86_feature_detected!("avx2") {
-        return None;
-    }
-    // SAFETY: the CPU has AVX2, checked just above.
-    Some(unsafe { solve_batch_avx2(arm, targets, swivels, poses) })
-}
-
-/// The batch (its checks too) compiled with AVX2 enabled, `#[inline(always)]` callees included.
-///
-/// # Safety
-///
-/// The CPU must have AVX2.
-#[target_feature(enable = "avx2")]
-unsafe fn solve_batch_avx2(
-    arm: &Arm,
-    targets: &[Vec3],
-    swivels: &[f32],
-    poses: &mut [ArmPose],
-) -> Result<(), BatchError> {
-    super::solve_batch::<F32x16>(arm, targets, swivels, poses)
-}
-
-/// Sixteen `f32` lanes: lanes 0–7 in the first register, 8–15 in the second.
-#[derive(Clone, Copy)]
-struct F32x16([__m256; 2]);
-
-impl F32x16 {
-    #[inline(always)]
-    fn splat(value: f32) -> Self {
-        F32x16(bytemuck::cast([value; 16]))
-    }
-
-    /// `operation` on each register.
-    #[inline(always)]
-    fn map(self, operation: impl Fn(__m256) -> __m256) -> Self {
-        F32x16([operation(self.0[0]), operation(self.0[1])])
-    }
-
-    /// `operation` on each pair of registers.
-    #[inline(always)]
-    fn zip(self, other: Self, operation: impl Fn(__m256, __m256) -> __m256) -> Self {
-        F32x16([operation(self.0[0], other.0[0]), operation(self.0[1], other.0[1])])
-    }
-
-    /// Whether the comparison `PREDICATE` (a `_CMP_*` constant) of a lane with `limit` holds in
-    /// any lane.
-    #[inline(always)]
-    fn any<const PREDICATE: i32>(self, limit: f32) -> bool {
-        let limit = F32x16::splat(limit).0[0];
-        // SAFETY: see the module documentation.
-        let mask = |register| unsafe { _mm256_movemask_ps(_mm256_cmp_ps::<PREDICATE>(register, limit)) };
-        (mask(self.0[0]) | mask(self.0[1])) != 0
-    }
-
-    /// The lanes of `self` where `other`'s are NaN, else `value`'s (`f32::max`'s NaN rule).
-    #[inline(always)]
-    fn self_where_nan(self, other: Self, value: Self) -> Self {
-        // SAFETY: see the module documentation.
-        let blend = |i: usize| unsafe {
-            _mm256_blendv_ps(value.0[i], self.0[i], _mm256_cmp_ps::<_CMP_UNORD_Q>(other.0[i], other.0[i]))
-        };
-        F32x16([blend(0), blend(1)])
-    }
-}
-
-macro_rules! lane_wise {
-    ($($Trait:ident $method:ident $intrinsic:ident),*) => {$(
-        impl $Trait for F32x16 {
-            type Output = F32x16;
-            #[inline(always)]
-            fn $method(self, rhs: F32x16) -> F32x16 {
-                // SAFETY: see the module documentation.
-                self.zip(rhs, |a, b| unsafe { $intrinsic(a, b) })
-            }
-        }
-    )*};
-}
-lane_wise!(Add add _mm256_add_ps, Sub sub _mm256_sub_ps, Mul mul _mm256_mul_ps, Div div _mm256_div_ps);
-
-impl Neg for F32x16 {
-    type Output = F32x16;
-    #[inline(always)]
-    fn neg(self) -> F32x16 {
-        self.flip_sign_by(F32x16::splat(-1.0))
-    }
-}
-
-impl cga_core::Scalar for F32x16 {
-    #[inline(always)]
-    fn from_f64(value: f64) -> Self {
-        F32x16::splat(value as f32)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        // SAFETY: see the module documentation.
-        self.map(|a| unsafe { _mm256_sqrt_ps(a) })
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        // SAFETY: see the module documentation.
-        self.zip(F32x16::splat(-0.0), |a, sign| unsafe { _mm256_andnot_ps(sign, a) })
-    }
-    #[inline(always)]
-    fn signum(self) -> Self {
-        F32x16::splat(1.0).flip_sign_by(self)
-    }
-    #[inline(always)]
-    fn sin(self) -> Self {
-        Lanes::sin_cos(self).0
-    }
-    #[inline(always)]
-    fn cos(self) -> Self {
-        Lanes::sin_cos(self).1
-    }
-    #[inline(always)]
-    fn max(self, other: Self) -> Self {
-        // SAFETY: see the module documentation.
-        self.self_where_nan(other, self.zip(other, |a, b| unsafe { _mm256_max_ps(a, b) }))
-    }
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        // SAFETY: see the module documentation.
-        self.self_where_nan(other, self.zip(other, |a, b| unsafe { _mm256_min_ps(a, b) }))
-    }
-    #[inline(always)]
-    fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
-        // SAFETY: see the module documentation.
-        let blend = |i: usize| unsafe {
-            let nonnegative = _mm256_cmp_ps::<_CMP_GE_OQ>(self.0[i], _mm256_setzero_ps());
-            _mm256_blendv_ps(otherwise.0[i], if_nonnegative.0[i], nonnegative)
-        };
-        F32x16([blend(0), blend(1)])
-    }
-}
+avx_lanes!(
+    /// Sixteen `f32` lanes: lanes 0–7 in the first register, 8–15 in the second.
+    F32x16, __m256, f32, 16,
+    add: _mm256_add_ps, sub: _mm256_sub_ps, mul: _mm256_mul_ps, div: _mm256_div_ps, sqrt: _mm256_sqrt_ps,
+    and_not: _mm256_andnot_ps, xor: _mm256_xor_ps, and: _mm256_and_ps, cmp: _mm256_cmp_ps, blend: _mm256_blendv_ps,
+    max: _mm256_max_ps, min: _mm256_min_ps, mask: _mm256_movemask_ps, zero: _mm256_setzero_ps
+);
 
 impl Lanes for F32x16 {
+    type Arm = Arm;
     const COUNT: usize = 16;
 
     #[inline(always)]
@@ -199,8 +52,7 @@ impl Lanes for F32x16 {
 
     #[inline(always)]
     fn flip_sign_by(self, sign: Self) -> Self {
-        // SAFETY: see the module documentation.
-        self.zip(sign, |a, sign| unsafe { _mm256_xor_ps(a, _mm256_and_ps(sign, _mm256_set1_ps(-0.0))) })
+        F32x16::flip_sign_by(self, sign)
     }
 
     /// A pose is eight floats, one register: an 8×8 transpose of the eight columns per
@@ -368,7 +220,7 @@ mod tests {
         }));
         angles.extend([0.0, -0.0, 1e-40, -1e-40, f32::MIN_POSITIVE, 1e4, -3e7, 5e7, 3.5e9, -1e20, f32::MAX]);
         angles.extend([f32::INFINITY, f32::NEG_INFINITY, f32::NAN, -f32::NAN]);
-        while angles.len() % 16 != 0 {
+        while !angles.len().is_multiple_of(16) {
             angles.push(0.5);
         }
         for chunk in angles.chunks(16) {

@@ -1,0 +1,201 @@
+//! Two AVX registers of lanes — sixteen `f32` or eight `f64` — for CPUs that have AVX2
+//! (detected at run time).
+//!
+//! `wide` chooses its implementation when it is compiled, so a default x86-64 build gets
+//! `f32x8` as two SSE registers, whatever the CPU: 118 instructions per target for the f32
+//! kernel, against 40 here. The batch (checks, chunk loop, kernel) is compiled a second time
+//! with AVX2 enabled, on a lane type of AVX intrinsics. Two registers rather than one: two
+//! independent chains per operation, so the out-of-order core overlaps the kernel's long
+//! dependency chain (square roots and divisions) of one register with the other's (measured
+//! with the `min_time` example, f32: 7.5 → 5.5 ns per target).
+//!
+//! Safety: every [`F32x16`](f32_lanes) and [`F64x8`](f64_lanes) operation executes AVX or
+//! AVX2 instructions. The types are private to these modules, and their values exist only
+//! inside [`solve_batch_avx2`], which the `solve_batch_*` functions enter only after
+//! `is_x86_feature_detected!("avx2")` (and the tests, after the same check). That is the
+//! argument of each `unsafe` block here and in the lane modules.
+#![allow(unsafe_code)]
+
+use glam::{DVec3, Vec3};
+
+use super::{BatchError, Lanes, PoseOf, ScalarOf, Vec3Of};
+use crate::{Arm, ArmPose, DArm, DArmPose};
+
+mod f32_lanes;
+mod f64_lanes;
+
+/// The f32 batch on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
+pub(in crate::batch) fn solve_batch_f32(
+    arm: &Arm,
+    targets: &[Vec3],
+    swivels: &[f32],
+    poses: &mut [ArmPose],
+) -> Option<Result<(), BatchError>> {
+    if !std::is_x86_feature_detected!("avx2") {
+        return None;
+    }
+    // SAFETY: the CPU has AVX2, checked just above.
+    Some(unsafe { solve_batch_avx2::<f32_lanes::F32x16>(arm, targets, swivels, poses) })
+}
+
+/// The f64 batch on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
+pub(in crate::batch) fn solve_batch_f64(
+    arm: &DArm,
+    targets: &[DVec3],
+    swivels: &[f64],
+    poses: &mut [DArmPose],
+) -> Option<Result<(), BatchError>> {
+    if !std::is_x86_feature_detected!("avx2") {
+        return None;
+    }
+    // SAFETY: the CPU has AVX2, checked just above.
+    Some(unsafe { solve_batch_avx2::<f64_lanes::F64x8>(arm, targets, swivels, poses) })
+}
+
+/// The batch (its checks too) compiled with AVX2 enabled, `#[inline(always)]` callees included.
+///
+/// # Safety
+///
+/// The CPU must have AVX2.
+#[target_feature(enable = "avx2")]
+unsafe fn solve_batch_avx2<L: Lanes>(
+    arm: &L::Arm,
+    targets: &[Vec3Of<L>],
+    swivels: &[ScalarOf<L>],
+    poses: &mut [PoseOf<L>],
+) -> Result<(), BatchError> {
+    super::solve_batch::<L>(arm, targets, swivels, poses)
+}
+
+/// `Trait` (`Add`, …) of two lane values by `intrinsic` on each register.
+macro_rules! lane_wise {
+    ($Lanes:ident: $($Trait:ident $method:ident $intrinsic:ident),*) => {$(
+        impl core::ops::$Trait for $Lanes {
+            type Output = $Lanes;
+            #[inline(always)]
+            fn $method(self, rhs: $Lanes) -> $Lanes {
+                // SAFETY: see the module documentation.
+                self.zip(rhs, |a, b| unsafe { $intrinsic(a, b) })
+            }
+        }
+    )*};
+}
+pub(crate) use lane_wise;
+
+/// A lane type of two AVX registers, its arithmetic and its [`cga_core::Scalar`] (all but the
+/// sine and cosine, which are its [`Lanes::sin_cos`]), from the intrinsics of one precision.
+macro_rules! avx_lanes {
+    (
+        $(#[$doc:meta])* $Lanes:ident, $register:ty, $t:ty, $count:literal,
+        add: $add:ident, sub: $sub:ident, mul: $mul:ident, div: $div:ident, sqrt: $sqrt:ident,
+        and_not: $and_not:ident, xor: $xor:ident, and: $and:ident, cmp: $cmp:ident, blend: $blend:ident,
+        max: $max:ident, min: $min:ident, mask: $mask:ident, zero: $zero:ident
+    ) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy)]
+        pub(super) struct $Lanes(pub(super) [$register; 2]);
+
+        impl $Lanes {
+            #[inline(always)]
+            pub(super) fn splat(value: $t) -> Self {
+                $Lanes(bytemuck::cast([value; $count]))
+            }
+
+            /// `operation` on each register.
+            #[inline(always)]
+            pub(super) fn map(self, operation: impl Fn($register) -> $register) -> Self {
+                $Lanes([operation(self.0[0]), operation(self.0[1])])
+            }
+
+            /// `operation` on each pair of registers.
+            #[inline(always)]
+            pub(super) fn zip(self, other: Self, operation: impl Fn($register, $register) -> $register) -> Self {
+                $Lanes([operation(self.0[0], other.0[0]), operation(self.0[1], other.0[1])])
+            }
+
+            /// Whether the comparison `PREDICATE` (a `_CMP_*` constant) of a lane with `limit`
+            /// holds in any lane.
+            #[inline(always)]
+            pub(super) fn any<const PREDICATE: i32>(self, limit: $t) -> bool {
+                let limit = $Lanes::splat(limit).0[0];
+                // SAFETY: see the module documentation.
+                let mask = |register| unsafe { $mask($cmp::<PREDICATE>(register, limit)) };
+                (mask(self.0[0]) | mask(self.0[1])) != 0
+            }
+
+            /// Each lane with its sign bit flipped where `sign`'s lane is negative.
+            #[inline(always)]
+            pub(super) fn flip_sign_by(self, sign: Self) -> Self {
+                // SAFETY: see the module documentation.
+                self.zip(sign, |a, sign| unsafe { $xor(a, $and(sign, $Lanes::splat(-0.0).0[0])) })
+            }
+
+            /// The lanes of `self` where `other`'s are NaN, else `value`'s (`max`'s NaN rule).
+            #[inline(always)]
+            fn self_where_nan(self, other: Self, value: Self) -> Self {
+                // SAFETY: see the module documentation.
+                let blend = |i: usize| unsafe { $blend(value.0[i], self.0[i], $cmp::<_CMP_UNORD_Q>(other.0[i], other.0[i])) };
+                $Lanes([blend(0), blend(1)])
+            }
+        }
+
+        $crate::batch::avx::lane_wise!($Lanes: Add add $add, Sub sub $sub, Mul mul $mul, Div div $div);
+
+        impl core::ops::Neg for $Lanes {
+            type Output = $Lanes;
+            #[inline(always)]
+            fn neg(self) -> $Lanes {
+                self.flip_sign_by($Lanes::splat(-1.0))
+            }
+        }
+
+        impl cga_core::Scalar for $Lanes {
+            #[inline(always)]
+            fn from_f64(value: f64) -> Self {
+                $Lanes::splat(value as $t)
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                // SAFETY: see the module documentation.
+                self.map(|a| unsafe { $sqrt(a) })
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                // SAFETY: see the module documentation.
+                self.zip($Lanes::splat(-0.0), |a, sign| unsafe { $and_not(sign, a) })
+            }
+            #[inline(always)]
+            fn signum(self) -> Self {
+                $Lanes::splat(1.0).flip_sign_by(self)
+            }
+            #[inline(always)]
+            fn sin(self) -> Self {
+                super::Lanes::sin_cos(self).0
+            }
+            #[inline(always)]
+            fn cos(self) -> Self {
+                super::Lanes::sin_cos(self).1
+            }
+            #[inline(always)]
+            fn max(self, other: Self) -> Self {
+                // SAFETY: see the module documentation.
+                self.self_where_nan(other, self.zip(other, |a, b| unsafe { $max(a, b) }))
+            }
+            #[inline(always)]
+            fn min(self, other: Self) -> Self {
+                // SAFETY: see the module documentation.
+                self.self_where_nan(other, self.zip(other, |a, b| unsafe { $min(a, b) }))
+            }
+            #[inline(always)]
+            fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
+                // SAFETY: see the module documentation.
+                let blend = |i: usize| unsafe {
+                    let nonnegative = $cmp::<_CMP_GE_OQ>(self.0[i], $zero());
+                    $blend(otherwise.0[i], if_nonnegative.0[i], nonnegative)
+                };
+                $Lanes([blend(0), blend(1)])
+            }
+        }
+    };
+}
+pub(crate) use avx_lanes;

@@ -1,0 +1,75 @@
+//! The batch split across threads (the `rayon` feature): every target checked first, in
+//! parallel, then the chunks solved in parallel, each by `solve_many` on its lanes.
+
+use glam::{DVec3, Vec3};
+use rayon::prelude::*;
+
+use super::{assert_lengths, check_batch, BatchArm, BatchError};
+use crate::{Arm, ArmPose, DArm, DArmPose};
+
+/// Targets per task: enough work (tens of microseconds) that rayon's scheduling costs
+/// nothing, and small enough that every thread of a large machine gets many.
+const TASK: usize = 4096;
+
+/// The first target `solve` would reject, over all threads: the lowest failing index (rayon's
+/// `find_map_first` keeps the order), so the error is `solve_many`'s.
+fn check_in_parallel<A: BatchArm + Sync>(arm: &A, targets: &[A::Vec3], swivels: &[A::Scalar]) -> Result<(), BatchError>
+where
+    A::Vec3: Sync,
+    A::Scalar: Sync,
+{
+    match targets
+        .par_chunks(TASK)
+        .zip(swivels.par_chunks(TASK))
+        .enumerate()
+        .find_map_first(|(task, (targets, swivels))| check_batch(arm, targets, swivels, task * TASK).err())
+    {
+        Some(error) => Err(error),
+        None => Ok(()),
+    }
+}
+
+macro_rules! solve_many_par {
+    ($Arm:ident, $Vec3:ident, $t:ident, $Pose:ident, $example:literal) => {
+        impl $Arm {
+            /// [`Self::solve_many`] split across the threads of rayon's current pool (the
+            /// global one, or the one a caller's `ThreadPool::install` runs it in), with the
+            /// same contract: every target is checked first, and on the first one `solve`
+            /// would reject (the lowest index), nothing is written and its index comes back.
+            ///
+            /// # Panics
+            ///
+            /// If the three slices differ in length.
+            ///
+            /// ```
+            #[doc = $example]
+            /// let targets = vec![V::new(1.1, 1.1, 1.1); 10_000];
+            /// let swivels = vec![0.5; 10_000];
+            /// let mut poses = vec![arm.solve(V::X, 0.0)?; 10_000];
+            /// arm.solve_many_par(&targets, &swivels, &mut poses).unwrap();
+            /// assert_eq!(poses[9_999], arm.solve(targets[0], 0.5)?);
+            /// let mut bad = targets.clone();
+            /// bad[7_000] = V::splat(9.0);
+            /// assert_eq!(arm.solve_many_par(&bad, &swivels, &mut poses).unwrap_err().index, 7_000);
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn solve_many_par(
+                &self,
+                targets: &[$Vec3],
+                swivels: &[$t],
+                poses: &mut [$Pose],
+            ) -> Result<(), BatchError> {
+                assert_lengths(targets.len(), swivels.len(), poses.len());
+                check_in_parallel(self, targets, swivels)?;
+                poses
+                    .par_chunks_mut(TASK)
+                    .zip(targets.par_chunks(TASK))
+                    .zip(swivels.par_chunks(TASK))
+                    .try_for_each(|((poses, targets), swivels)| self.solve_many(targets, swivels, poses))
+            }
+        }
+    };
+}
+
+solve_many_par!(Arm, Vec3, f32, ArmPose, "use glam::Vec3 as V;\nlet arm = ik::Arm::new(1.4, 1.3)?;");
+solve_many_par!(DArm, DVec3, f64, DArmPose, "use glam::DVec3 as V;\nlet arm = ik::DArm::new(1.4, 1.3)?;");
