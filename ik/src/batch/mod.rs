@@ -108,11 +108,22 @@ impl Arm {
     /// ```
     pub fn solve_many(&self, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) -> Result<(), BatchError> {
         assert_lengths(targets.len(), swivels.len(), poses.len());
+        self.solve_on_lanes(targets, swivels, poses, Checks::Needed)
+    }
+
+    /// The batch on the best lanes this CPU has.
+    fn solve_on_lanes(
+        &self,
+        targets: &[Vec3],
+        swivels: &[f32],
+        poses: &mut [ArmPose],
+        checks: Checks,
+    ) -> Result<(), BatchError> {
         #[cfg(target_arch = "x86_64")]
-        if let Some(result) = avx::solve_batch_f32(self, targets, swivels, poses) {
+        if let Some(result) = avx::solve_batch_f32(self, targets, swivels, poses, checks) {
             return result;
         }
-        solve_batch::<wide::f32x8>(self, targets, swivels, poses)
+        solve_batch::<wide::f32x8>(self, targets, swivels, poses, checks)
     }
 }
 
@@ -141,11 +152,22 @@ impl DArm {
     /// ```
     pub fn solve_many(&self, targets: &[DVec3], swivels: &[f64], poses: &mut [DArmPose]) -> Result<(), BatchError> {
         assert_lengths(targets.len(), swivels.len(), poses.len());
+        self.solve_on_lanes(targets, swivels, poses, Checks::Needed)
+    }
+
+    /// The batch on the best lanes this CPU has.
+    fn solve_on_lanes(
+        &self,
+        targets: &[DVec3],
+        swivels: &[f64],
+        poses: &mut [DArmPose],
+        checks: Checks,
+    ) -> Result<(), BatchError> {
         #[cfg(target_arch = "x86_64")]
-        if let Some(result) = avx::solve_batch_f64(self, targets, swivels, poses) {
+        if let Some(result) = avx::solve_batch_f64(self, targets, swivels, poses, checks) {
             return result;
         }
-        solve_batch::<wide::f64x4>(self, targets, swivels, poses)
+        solve_batch::<wide::f64x4>(self, targets, swivels, poses, checks)
     }
 }
 
@@ -156,15 +178,29 @@ type Vec3Of<L> = <<L as Lanes>::Arm as BatchArm>::Vec3;
 /// Its pose type.
 type PoseOf<L> = <<L as Lanes>::Arm as BatchArm>::Pose;
 
-/// The whole batch on lanes `L`: checked, then solved chunk by chunk.
+/// Whether a batch's targets still need `solve`'s checks.
+#[derive(Clone, Copy, PartialEq)]
+enum Checks {
+    /// Check every target first.
+    Needed,
+    /// The caller has checked them all (the parallel batch, before it splits the work).
+    #[cfg_attr(not(feature = "rayon"), allow(dead_code))]
+    Done,
+}
+
+/// The whole batch on lanes `L`: checked (unless `checks` says it was), then solved chunk by
+/// chunk.
 #[inline(always)]
 fn solve_batch<L: Lanes>(
     arm: &L::Arm,
     targets: &[Vec3Of<L>],
     swivels: &[ScalarOf<L>],
     poses: &mut [PoseOf<L>],
+    checks: Checks,
 ) -> Result<(), BatchError> {
-    check_batch(arm, targets, swivels, 0)?;
+    if checks == Checks::Needed {
+        check_batch(arm, targets, swivels, 0)?;
+    }
     solve_chunks::<L>(arm, targets, swivels, poses);
     Ok(())
 }
@@ -334,7 +370,7 @@ mod tests {
             let swivels: Vec<f32> = raw.iter().map(|r| r.3).collect();
             let unset = ArmPose { shoulder: Quat::IDENTITY, elbow: Quat::IDENTITY };
             let mut portable = vec![unset; targets.len()];
-            solve_batch::<wide::f32x8>(&arm, &targets, &swivels, &mut portable).unwrap();
+            solve_batch::<wide::f32x8>(&arm, &targets, &swivels, &mut portable, Checks::Needed).unwrap();
             for ((&target, &swivel), pose) in targets.iter().zip(&swivels).zip(&portable) {
                 let single = arm.solve(target, swivel).unwrap();
                 prop_assert!(angle(pose.shoulder, single.shoulder) < 1e-5, "{target}: {pose:?} vs {single:?}");
@@ -349,8 +385,8 @@ mod tests {
                 let swivels: Vec<f32> = ordinary.iter().map(|&i| swivels[i]).collect();
                 let mut portable = vec![unset; targets.len()];
                 let mut lanes = vec![unset; targets.len()];
-                solve_batch::<wide::f32x8>(&arm, &targets, &swivels, &mut portable).unwrap();
-                if avx::solve_batch_f32(&arm, &targets, &swivels, &mut lanes).is_some() {
+                solve_batch::<wide::f32x8>(&arm, &targets, &swivels, &mut portable, Checks::Needed).unwrap();
+                if avx::solve_batch_f32(&arm, &targets, &swivels, &mut lanes, Checks::Needed).is_some() {
                     for (avx, portable) in lanes.iter().zip(&portable) {
                         if cfg!(target_feature = "fma") {
                             prop_assert!(angle(avx.shoulder, portable.shoulder) < 1e-6);
@@ -379,7 +415,7 @@ mod tests {
         let swivels: Vec<f64> = (0..targets.len()).map(|i| (i as f64 - 20.0) * 0.4).collect();
         let unset = DArmPose { shoulder: glam::DQuat::IDENTITY, elbow: glam::DQuat::IDENTITY };
         let mut poses = vec![unset; targets.len()];
-        solve_batch::<wide::f64x4>(&arm, &targets, &swivels, &mut poses).unwrap();
+        solve_batch::<wide::f64x4>(&arm, &targets, &swivels, &mut poses, Checks::Needed).unwrap();
         for ((&target, &swivel), pose) in targets.iter().zip(&swivels).zip(&poses) {
             let single = arm.solve(target, swivel).unwrap();
             if cfg!(target_feature = "fma") {
@@ -398,7 +434,7 @@ mod tests {
         targets[10] = Vec3::NAN;
         let marker = ArmPose { shoulder: Quat::from_rotation_z(1.0), elbow: Quat::IDENTITY };
         let mut poses = [marker; 11];
-        let error = solve_batch::<wide::f32x8>(&arm, &targets, &[0.0; 11], &mut poses).unwrap_err();
+        let error = solve_batch::<wide::f32x8>(&arm, &targets, &[0.0; 11], &mut poses, Checks::Needed).unwrap_err();
         assert_eq!(error.index, 9);
         assert!(matches!(error.error, IkError::Unreachable { .. }));
         assert!(poses.iter().all(|pose| *pose == marker));

@@ -1,28 +1,37 @@
 //! The batch split across threads (the `rayon` feature): every target checked first, in
-//! parallel, then the chunks solved in parallel, each by `solve_many` on its lanes.
+//! parallel, then the tasks solved in parallel, each on the lanes `solve_many` uses.
 
 use glam::{DVec3, Vec3};
 use rayon::prelude::*;
 
-use super::{assert_lengths, check_batch, BatchArm, BatchError};
+use super::{assert_lengths, check_batch, BatchArm, BatchError, Checks};
 use crate::{Arm, ArmPose, DArm, DArmPose};
 
-/// Targets per task: enough work (tens of microseconds) that rayon's scheduling costs
-/// nothing, and small enough that every thread of a large machine gets many.
-const TASK: usize = 4096;
+/// Targets per task: eight tasks per thread of the current pool (so the last ones balance
+/// the threads' loads), a whole number of chunks of the widest lanes, and at least 1024
+/// (several microseconds of work, so rayon's scheduling costs nothing).
+fn task_size(targets: usize) -> usize {
+    let tasks = 8 * rayon::current_num_threads();
+    targets.div_ceil(tasks).next_multiple_of(super::MAX_LANES).max(1024)
+}
 
 /// The first target `solve` would reject, over all threads: the lowest failing index (rayon's
 /// `find_map_first` keeps the order), so the error is `solve_many`'s.
-fn check_in_parallel<A: BatchArm + Sync>(arm: &A, targets: &[A::Vec3], swivels: &[A::Scalar]) -> Result<(), BatchError>
+fn check_in_parallel<A: BatchArm + Sync>(
+    arm: &A,
+    targets: &[A::Vec3],
+    swivels: &[A::Scalar],
+    task: usize,
+) -> Result<(), BatchError>
 where
     A::Vec3: Sync,
     A::Scalar: Sync,
 {
     match targets
-        .par_chunks(TASK)
-        .zip(swivels.par_chunks(TASK))
+        .par_chunks(task)
+        .zip(swivels.par_chunks(task))
         .enumerate()
-        .find_map_first(|(task, (targets, swivels))| check_batch(arm, targets, swivels, task * TASK).err())
+        .find_map_first(|(index, (targets, swivels))| check_batch(arm, targets, swivels, index * task).err())
     {
         Some(error) => Err(error),
         None => Ok(()),
@@ -60,12 +69,11 @@ macro_rules! solve_many_par {
                 poses: &mut [$Pose],
             ) -> Result<(), BatchError> {
                 assert_lengths(targets.len(), swivels.len(), poses.len());
-                check_in_parallel(self, targets, swivels)?;
-                poses
-                    .par_chunks_mut(TASK)
-                    .zip(targets.par_chunks(TASK))
-                    .zip(swivels.par_chunks(TASK))
-                    .try_for_each(|((poses, targets), swivels)| self.solve_many(targets, swivels, poses))
+                let task = task_size(targets.len());
+                check_in_parallel(self, targets, swivels, task)?;
+                poses.par_chunks_mut(task).zip(targets.par_chunks(task)).zip(swivels.par_chunks(task)).try_for_each(
+                    |((poses, targets), swivels)| self.solve_on_lanes(targets, swivels, poses, Checks::Done),
+                )
             }
         }
     };

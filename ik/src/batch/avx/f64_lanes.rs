@@ -57,25 +57,30 @@ impl Lanes for F64x8 {
     #[inline(always)]
     fn scatter(shoulder: [Self; 4], elbow: [Self; 4], poses: &mut [DArmPose]) {
         let poses: &mut [DArmPose; 8] = poses.try_into().expect("a chunk of 8");
-        // SAFETY: see the module documentation.
-        let rows = |[x, y, z, w]: [__m256d; 4]| unsafe {
-            let (t0, t1) = (_mm256_unpacklo_pd(x, y), _mm256_unpackhi_pd(x, y)); // x0 y0 x2 y2, x1 y1 x3 y3
-            let (t2, t3) = (_mm256_unpacklo_pd(z, w), _mm256_unpackhi_pd(z, w));
-            [
-                _mm256_permute2f128_pd::<0x20>(t0, t2),
-                _mm256_permute2f128_pd::<0x20>(t1, t3),
-                _mm256_permute2f128_pd::<0x31>(t0, t2),
-                _mm256_permute2f128_pd::<0x31>(t1, t3),
-            ]
-        };
         let (low, high) = poses.split_at_mut(4);
         for (half, poses) in [low, high].into_iter().enumerate() {
-            let shoulders = rows(shoulder.map(|c| c.0[half]));
-            let elbows = rows(elbow.map(|c| c.0[half]));
+            let shoulders = transpose(shoulder.map(|c| c.0[half]));
+            let elbows = transpose(elbow.map(|c| c.0[half]));
             for ((pose, shoulder), elbow) in poses.iter_mut().zip(shoulders).zip(elbows) {
                 *pose = DArmPose { shoulder: bytemuck::cast::<__m256d, DQuat>(shoulder), elbow: bytemuck::cast(elbow) };
             }
         }
+    }
+}
+
+/// Four columns of four lanes into four rows (a function, not a closure: see `sin_cos`).
+#[inline(always)]
+fn transpose([x, y, z, w]: [__m256d; 4]) -> [__m256d; 4] {
+    // SAFETY: see the module documentation.
+    unsafe {
+        let (t0, t1) = (_mm256_unpacklo_pd(x, y), _mm256_unpackhi_pd(x, y)); // x0 y0 x2 y2, x1 y1 x3 y3
+        let (t2, t3) = (_mm256_unpacklo_pd(z, w), _mm256_unpackhi_pd(z, w));
+        [
+            _mm256_permute2f128_pd::<0x20>(t0, t2),
+            _mm256_permute2f128_pd::<0x20>(t1, t3),
+            _mm256_permute2f128_pd::<0x31>(t0, t2),
+            _mm256_permute2f128_pd::<0x31>(t1, t3),
+        ]
     }
 }
 
@@ -85,29 +90,27 @@ impl Lanes for F64x8 {
 /// quadrant fits an `i32`, so no saturation is needed.
 #[inline(always)]
 fn sin_cos(angle: __m256d) -> (__m256d, __m256d) {
+    // No closures here: a closure is a function without AVX enabled, into which LLVM cannot
+    // inline the intrinsics (measured: every add and multiply a call).
     // SAFETY: see the module documentation.
     unsafe {
-        let splat = |value: f64| _mm256_set1_pd(value);
-        let (add, sub, mul) = (|a, b| _mm256_add_pd(a, b), |a, b| _mm256_sub_pd(a, b), |a, b| _mm256_mul_pd(a, b));
-        let sign_bit = splat(-0.0);
+        let sign_bit = _mm256_set1_pd(-0.0);
         let magnitude = _mm256_andnot_pd(sign_bit, angle);
-        let y = _mm256_round_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(mul(
+        let y = _mm256_round_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(_mm256_mul_pd(
             magnitude,
-            splat(2.0 / core::f64::consts::PI),
+            _mm256_set1_pd(2.0 / core::f64::consts::PI),
         ));
         let quadrant = _mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(y));
         let [p1, p2, p3] = F64_REDUCTION;
-        let x = sub(magnitude, mul(y, splat(p1)));
-        let x = sub(x, mul(y, splat(p2)));
-        let x = sub(x, mul(y, splat(p3)));
-        let x2 = mul(x, x);
-        let (z2, z4) = (mul(x2, x2), mul(mul(x2, x2), mul(x2, x2)));
-        let polynomial = |c: [f64; 6]| {
-            let term = |high: f64, low: f64| add(mul(splat(high), x2), splat(low));
-            add(mul(term(c[3], c[2]), z2), add(mul(term(c[5], c[4]), z4), term(c[1], c[0])))
-        };
-        let sine = add(mul(mul(x, x2), polynomial(F64_SINE)), x);
-        let cosine = add(mul(mul(x2, x2), polynomial(F64_COSINE)), sub(splat(1.0), mul(x2, splat(0.5))));
+        let x = _mm256_sub_pd(magnitude, _mm256_mul_pd(y, _mm256_set1_pd(p1)));
+        let x = _mm256_sub_pd(x, _mm256_mul_pd(y, _mm256_set1_pd(p2)));
+        let x = _mm256_sub_pd(x, _mm256_mul_pd(y, _mm256_set1_pd(p3)));
+        let x2 = _mm256_mul_pd(x, x);
+        let sine = _mm256_add_pd(_mm256_mul_pd(_mm256_mul_pd(x, x2), polynomial(F64_SINE, x2)), x);
+        let cosine = _mm256_add_pd(
+            _mm256_mul_pd(_mm256_mul_pd(x2, x2), polynomial(F64_COSINE, x2)),
+            _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_mul_pd(x2, _mm256_set1_pd(0.5))),
+        );
         // Odd quadrants swap sine and cosine; the signs follow the quadrant (and the angle's).
         let one = _mm256_set1_epi64x(1);
         let odd = _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(quadrant, one), one));
@@ -117,6 +120,20 @@ fn sin_cos(angle: __m256d) -> (__m256d, __m256d) {
         let cosine_sign =
             _mm256_slli_epi64::<62>(_mm256_and_si256(_mm256_add_epi64(quadrant, one), _mm256_set1_epi64x(2)));
         (sine, _mm256_xor_pd(cosine, _mm256_castsi256_pd(cosine_sign)))
+    }
+}
+
+/// `(c3 z + c2) z² + ((c5 z + c4) z⁴ + (c1 z + c0))` in `z = x²`, as `sin_cos_f64` computes it.
+#[inline(always)]
+fn polynomial(c: [f64; 6], x2: __m256d) -> __m256d {
+    // SAFETY: see the module documentation.
+    unsafe {
+        let z2 = _mm256_mul_pd(x2, x2);
+        let z4 = _mm256_mul_pd(z2, z2);
+        let term32 = _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(c[3]), x2), _mm256_set1_pd(c[2]));
+        let term54 = _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(c[5]), x2), _mm256_set1_pd(c[4]));
+        let term10 = _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(c[1]), x2), _mm256_set1_pd(c[0]));
+        _mm256_add_pd(_mm256_mul_pd(term32, z2), _mm256_add_pd(_mm256_mul_pd(term54, z4), term10))
     }
 }
 

@@ -18,7 +18,7 @@
 
 use glam::{DVec3, Vec3};
 
-use super::{BatchError, Lanes, PoseOf, ScalarOf, Vec3Of};
+use super::{BatchError, Checks, Lanes, PoseOf, ScalarOf, Vec3Of};
 use crate::{Arm, ArmPose, DArm, DArmPose};
 
 mod f32_lanes;
@@ -30,12 +30,13 @@ pub(in crate::batch) fn solve_batch_f32(
     targets: &[Vec3],
     swivels: &[f32],
     poses: &mut [ArmPose],
+    checks: Checks,
 ) -> Option<Result<(), BatchError>> {
     if !std::is_x86_feature_detected!("avx2") {
         return None;
     }
     // SAFETY: the CPU has AVX2, checked just above.
-    Some(unsafe { solve_batch_avx2::<f32_lanes::F32x16>(arm, targets, swivels, poses) })
+    Some(unsafe { solve_batch_avx2::<f32_lanes::F32x16>(arm, targets, swivels, poses, checks) })
 }
 
 /// The f64 batch on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
@@ -44,12 +45,13 @@ pub(in crate::batch) fn solve_batch_f64(
     targets: &[DVec3],
     swivels: &[f64],
     poses: &mut [DArmPose],
+    checks: Checks,
 ) -> Option<Result<(), BatchError>> {
     if !std::is_x86_feature_detected!("avx2") {
         return None;
     }
     // SAFETY: the CPU has AVX2, checked just above.
-    Some(unsafe { solve_batch_avx2::<f64_lanes::F64x8>(arm, targets, swivels, poses) })
+    Some(unsafe { solve_batch_avx2::<f64_lanes::F64x8>(arm, targets, swivels, poses, checks) })
 }
 
 /// The batch (its checks too) compiled with AVX2 enabled, `#[inline(always)]` callees included.
@@ -63,8 +65,9 @@ unsafe fn solve_batch_avx2<L: Lanes>(
     targets: &[Vec3Of<L>],
     swivels: &[ScalarOf<L>],
     poses: &mut [PoseOf<L>],
+    checks: Checks,
 ) -> Result<(), BatchError> {
-    super::solve_batch::<L>(arm, targets, swivels, poses)
+    super::solve_batch::<L>(arm, targets, swivels, poses, checks)
 }
 
 /// `Trait` (`Add`, …) of two lane values by `intrinsic` on each register.
