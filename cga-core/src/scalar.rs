@@ -77,9 +77,14 @@ macro_rules! float_scalar {
             }
             #[inline(always)]
             fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
-                // A conditional move, not a branch: a block computes both sides anyway, and a
-                // sign that follows the data (an elbow bent beyond 90° or not) mispredicts.
-                core::hint::select_unpredictable(self >= 0.0, if_nonnegative, otherwise)
+                // LLVM picks a blend or a branch. Measured on the `ik` block (whole poses
+                // consumed): forcing a blend (SSE masks) was slower in f32 and f64, and
+                // `core::hint::select_unpredictable` changed nothing.
+                if self >= 0.0 {
+                    if_nonnegative
+                } else {
+                    otherwise
+                }
             }
         }
     };
