@@ -14,55 +14,45 @@ fn angle(a: DQuat, b: DQuat) -> f64 {
     2.0 * relative.xyz().length().atan2(relative.w.abs())
 }
 
-/// Checks each implementation's poses in f64: FK closes, and they are `ik`'s poses.
-struct CheckF64 {
-    arm: DArm,
-    targets: Vec<DVec3>,
-    swivels: Vec<f64>,
-    names: Vec<&'static str>,
-}
-
-impl Visitor<DVec3, f64, DArmPose> for CheckF64 {
-    fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[DVec3], &[f64], &mut [DArmPose])) {
-        let mut poses = vec![DArmPose { shoulder: DQuat::NAN, elbow: DQuat::NAN }; self.targets.len()];
-        solve_all(&self.targets, &self.swivels, &mut poses);
-        for ((&target, &swivel), pose) in self.targets.iter().zip(&self.swivels).zip(&poses) {
-            let (_, wrist) = self.arm.forward(pose);
-            let error = wrist.distance(target);
-            assert!(error < 1e-9 * (L1 + L2), "{name}: wrist error {error:e} at {target:?}");
-            let reference = self.arm.solve(target, swivel).unwrap();
-            assert!(angle(pose.shoulder, reference.shoulder) < 1e-7, "{name}: {pose:?} vs ik {reference:?}");
-            assert!(angle(pose.elbow, reference.elbow) < 1e-7, "{name}: {pose:?} vs ik {reference:?}");
+/// A visitor that checks each implementation's poses in one precision: FK closes to
+/// `fk_bound · (L1 + L2)`, and the shoulder and elbow are `ik`'s within `angle_bound` radians.
+macro_rules! checker {
+    ($Check:ident, $t:ident, $Vec3:ident, $Quat:ident, $Arm:ident, $Pose:ident, widen: $widen:expr, fk: $fk:expr, angle: $angle:expr) => {
+        struct $Check {
+            arm: $Arm,
+            targets: Vec<$Vec3>,
+            swivels: Vec<$t>,
+            names: Vec<&'static str>,
         }
-        self.names.push(name);
-    }
-}
 
-/// The same in f32, to f32's bounds.
-struct CheckF32 {
-    arm: Arm,
-    targets: Vec<Vec3>,
-    swivels: Vec<f32>,
-    names: Vec<&'static str>,
-}
-
-impl Visitor<Vec3, f32, ArmPose> for CheckF32 {
-    fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[Vec3], &[f32], &mut [ArmPose])) {
-        let mut poses = vec![ArmPose { shoulder: Quat::NAN, elbow: Quat::NAN }; self.targets.len()];
-        solve_all(&self.targets, &self.swivels, &mut poses);
-        let reach = self.arm.upper_arm() + self.arm.forearm();
-        for ((&target, &swivel), pose) in self.targets.iter().zip(&self.swivels).zip(&poses) {
-            let (_, wrist) = self.arm.forward(pose);
-            let error = wrist.distance(target);
-            assert!(error < 1e-5 * reach, "{name}: wrist error {error:e} at {target:?}");
-            let reference = self.arm.solve(target, swivel).unwrap();
-            let (shoulder, elbow) = (pose.shoulder.as_dquat(), pose.elbow.as_dquat());
-            assert!(angle(shoulder, reference.shoulder.as_dquat()) < 1e-3, "{name}: {pose:?} vs ik {reference:?}");
-            assert!(angle(elbow, reference.elbow.as_dquat()) < 1e-3, "{name}: {pose:?} vs ik {reference:?}");
+        impl Visitor<$Vec3, $t, $Pose> for $Check {
+            fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[$Vec3], &[$t], &mut [$Pose])) {
+                let mut poses = vec![$Pose { shoulder: $Quat::NAN, elbow: $Quat::NAN }; self.targets.len()];
+                solve_all(&self.targets, &self.swivels, &mut poses);
+                let reach = self.arm.upper_arm() + self.arm.forearm();
+                for ((&target, &swivel), pose) in self.targets.iter().zip(&self.swivels).zip(&poses) {
+                    let (_, wrist) = self.arm.forward(pose);
+                    let error = wrist.distance(target);
+                    assert!(error < $fk * reach, "{name}: wrist error {error:e} at {target:?}");
+                    let reference = self.arm.solve(target, swivel).unwrap();
+                    let widen: fn($Quat) -> DQuat = $widen;
+                    assert!(
+                        angle(widen(pose.shoulder), widen(reference.shoulder)) < $angle,
+                        "{name}: {pose:?} vs ik {reference:?}"
+                    );
+                    assert!(
+                        angle(widen(pose.elbow), widen(reference.elbow)) < $angle,
+                        "{name}: {pose:?} vs ik {reference:?}"
+                    );
+                }
+                self.names.push(name);
+            }
         }
-        self.names.push(name);
-    }
+    };
 }
+
+checker!(CheckF64, f64, DVec3, DQuat, DArm, DArmPose, widen: |q| q, fk: 1e-9, angle: 1e-7);
+checker!(CheckF32, f32, Vec3, Quat, Arm, ArmPose, widen: |q| q.as_dquat(), fk: 1e-5, angle: 1e-3);
 
 /// The names every precision's list must hold (the README's table).
 const EXPECTED: [&str; 6] = ["cga", "cga_batch", "conventional", "glam_by_hand", "clifford_types", "dense_ga"];

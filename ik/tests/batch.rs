@@ -11,6 +11,21 @@ fn angle(a: Quat, b: Quat) -> f32 {
     2.0 * relative.xyz().length().atan2(relative.w.abs())
 }
 
+/// Reachable targets and their swivels from proptest's raw draws: a direction (those too
+/// short to normalise are dropped) at a fraction of the way from the inner to the outer reach.
+macro_rules! reachable {
+    ($name:ident, $t:ident, $Vec3:ident) => {
+        fn $name((min, max): ($t, $t), raw: Vec<([$t; 3], $t, $t)>) -> (Vec<$Vec3>, Vec<$t>) {
+            raw.into_iter()
+                .filter(|(direction, _, _)| $Vec3::from(*direction).length() >= 1e-2)
+                .map(|(direction, t, swivel)| ($Vec3::from(direction).normalize() * (min + t * (max - min)), swivel))
+                .unzip()
+        }
+    };
+}
+reachable!(reachable_f32, f32, Vec3);
+reachable!(reachable_f64, f64, DVec3);
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
 
@@ -20,14 +35,7 @@ proptest! {
         raw in prop::collection::vec((prop::array::uniform3(-1.0..1.0f32), 0.0..1.0f32, -3.2..3.2f32), 0..37),
     ) {
         let arm = Arm::new(l1, l2).unwrap();
-        let (min, max) = arm.reach();
-        let (mut targets, mut swivels) = (Vec::new(), Vec::new());
-        for (direction, t, swivel) in raw {
-            let direction = Vec3::from(direction);
-            if direction.length() < 1e-2 { continue; }
-            targets.push(direction.normalize() * (min + t * (max - min)));
-            swivels.push(swivel);
-        }
+        let (targets, swivels) = reachable_f32(arm.reach(), raw);
         let mut poses = vec![ArmPose { shoulder: Quat::IDENTITY, elbow: Quat::IDENTITY }; targets.len()];
         arm.solve_many(&targets, &swivels, &mut poses).unwrap();
         for ((target, swivel), pose) in targets.iter().zip(&swivels).zip(&poses) {
@@ -53,14 +61,7 @@ proptest! {
         raw in prop::collection::vec((prop::array::uniform3(-1.0..1.0f64), 0.0..1.0f64, prop_oneof![-3.2..3.2f64, -1e9..1e9f64]), 0..37),
     ) {
         let arm = DArm::new(l1, l2).unwrap();
-        let (min, max) = arm.reach();
-        let (mut targets, mut swivels) = (Vec::new(), Vec::new());
-        for (direction, t, swivel) in raw {
-            let direction = DVec3::from(direction);
-            if direction.length() < 1e-2 { continue; }
-            targets.push(direction.normalize() * (min + t * (max - min)));
-            swivels.push(swivel);
-        }
+        let (targets, swivels) = reachable_f64(arm.reach(), raw);
         let mut poses = vec![DArmPose { shoulder: DQuat::IDENTITY, elbow: DQuat::IDENTITY }; targets.len()];
         arm.solve_many(&targets, &swivels, &mut poses).unwrap();
         for ((target, swivel), pose) in targets.iter().zip(&swivels).zip(&poses) {
@@ -79,14 +80,7 @@ proptest! {
         raw in prop::collection::vec((prop::array::uniform3(-1.0..1.0f32), 0.0..1.0f32, prop_oneof![-3.2..3.2f32, -1e6..1e6f32]), 0..37),
     ) {
         let arm = Arm::new(1.4, 1.3).unwrap();
-        let (min, max) = arm.reach();
-        let (mut targets, mut swivels) = (Vec::new(), Vec::new());
-        for (direction, t, swivel) in raw {
-            let direction = Vec3::from(direction);
-            if direction.length() < 1e-2 { continue; }
-            targets.push(direction.normalize() * (min + t * (max - min)));
-            swivels.push(swivel);
-        }
+        let (targets, swivels) = reachable_f32(arm.reach(), raw);
         let mut poses = vec![ArmPose { shoulder: Quat::IDENTITY, elbow: Quat::IDENTITY }; targets.len()];
         arm.solve_many(&targets, &swivels, &mut poses).unwrap();
         for ((target, swivel), pose) in targets.iter().zip(&swivels).zip(&poses) {
