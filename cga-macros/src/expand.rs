@@ -10,8 +10,10 @@ use syn::Ident;
 
 use crate::algebra::{Multivector, Product};
 use crate::blade::{self, Lookup, NullBlade};
+use crate::errors::Errors;
+use crate::functions::{self, Builtin, ScalarFunction};
 use crate::infer;
-use crate::parse::{BinaryOp, Block, Errors, Expr, ExprKind};
+use crate::parse::{BinaryOp, Block, Expr, ExprKind};
 use crate::polynomial::{Atom, AtomId, Atoms, Polynomial, Rational};
 use crate::types::{self, NamedType};
 
@@ -73,9 +75,6 @@ pub fn up(coordinates: &[Polynomial], atoms: &Atoms) -> Multivector {
     }
     blade::from_null_basis(null)
 }
-
-const FUNCTIONS: &str =
-    "dual, reverse, grade, scalar, up, down, cut, unit, sqrt, abs, signum, sin, cos, max, min, select, norm, inverse";
 
 /// Evaluates a parsed block.
 pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
@@ -323,39 +322,30 @@ impl Expander {
 
     fn call(&mut self, name: &Ident, arguments: &[Expr], call: &Expr) -> Option<Multivector> {
         let function = name.to_string();
-        let arity = match function.as_str() {
-            "grade" | "max" | "min" => 2,
-            "select" => 3,
-            "unit" if arguments.len() == 2 => 2,
-            "up" if arguments.len() == 1 => 1,
-            "up" => 3,
-            "dual" | "reverse" | "scalar" | "down" | "cut" | "unit" | "sqrt" | "abs" | "signum" | "sin" | "cos"
-            | "norm" | "inverse" => 1,
-            _ => {
-                self.errors.spanned(name, format!("unknown cga! function `{function}`; the functions are {FUNCTIONS}"));
-                return None;
-            }
+        let Some(row) = functions::lookup(&function) else {
+            self.errors
+                .spanned(name, format!("unknown cga! function `{function}`; the functions are {}", functions::names()));
+            return None;
         };
-        if arguments.len() != arity {
-            let expected = if function == "up" { "3 (x, y, z) or 1 (a Vector)".to_string() } else { arity.to_string() };
+        if !row.arities.contains(&arguments.len()) {
             self.errors.spanned(
                 &call.tokens,
-                format!("`{function}` takes {expected} argument(s), but {} were given", arguments.len()),
+                format!("`{function}` takes {} argument(s), but {} were given", row.expected, arguments.len()),
             );
             return None;
         }
-        if function == "grade" {
+        if row.builtin == Builtin::Grade {
             return self.grade(&arguments[0], &arguments[1]);
         }
         let values: Vec<Option<Multivector>> = arguments.iter().map(|a| self.evaluate(a)).collect();
         let values: Vec<Multivector> = values.into_iter().collect::<Option<_>>()?;
         let argument = &arguments[0];
         let x = values[0].clone();
-        Some(match function.as_str() {
-            "dual" => x.dual(&self.atoms),
-            "reverse" => x.reverse(),
-            "scalar" => x.grade_part(0),
-            "up" => {
+        Some(match row.builtin {
+            Builtin::Dual => x.dual(&self.atoms),
+            Builtin::Reverse => x.reverse(),
+            Builtin::ScalarPart => x.grade_part(0),
+            Builtin::Up => {
                 let coordinates = if values.len() == 3 {
                     let mut coordinates = Vec::new();
                     for (value, expr) in values.iter().zip(arguments) {
@@ -372,32 +362,32 @@ impl Expander {
                 };
                 up(&coordinates, &self.atoms)
             }
-            "down" => self.down(&x, argument)?,
-            "cut" => self.named_coefficients(&x),
-            "unit" => {
+            Builtin::Down => self.down(&x, argument)?,
+            Builtin::Cut => self.named_coefficients(&x),
+            Builtin::Unit => {
                 let radius = match values.get(1) {
                     Some(r) => Some(self.scalar_argument(r, "the radius of `unit(v, r)`", &arguments[1])?),
                     None => None,
                 };
                 self.unit(x, radius, argument)?
             }
-            "sqrt" => {
+            Builtin::Scalar(ScalarFunction::Sqrt) => {
                 let s = self.scalar_argument(&x, "`sqrt`", argument)?;
                 Multivector::scalar(self.sqrt(s, argument)?)
             }
-            "abs" => {
+            Builtin::Scalar(ScalarFunction::Abs) => {
                 let s = self.scalar_argument(&x, "`abs`", argument)?;
                 Multivector::scalar(self.abs(s))
             }
-            "signum" => {
+            Builtin::Scalar(ScalarFunction::Signum) => {
                 let s = self.scalar_argument(&x, "`signum`", argument)?;
                 Multivector::scalar(match s.as_constant() {
                     // Rust's `signum(0.0)` is 1.
                     Some(c) => Polynomial::constant(if c.is_negative() { Rational::ONE.neg() } else { Rational::ONE }),
-                    None => Polynomial::atom(self.atoms.intern(Atom::Signum(s))),
+                    None => Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Signum, s))),
                 })
             }
-            "select" => {
+            Builtin::Scalar(ScalarFunction::Select) => {
                 // The condition is a scalar; the branches any values, chosen blade by blade.
                 let c = self.scalar_argument(&x, "the condition of `select`", argument)?;
                 let (a, b) = (&values[1], &values[2]);
@@ -411,34 +401,34 @@ impl Expander {
                             Some(c) if c.is_negative() => b,
                             Some(_) => a,
                             None if a == b => a,
-                            None => Polynomial::atom(self.atoms.intern(Atom::Select(c.clone(), a, b))),
+                            None => Polynomial::atom(
+                                self.atoms.intern(Atom::Call(ScalarFunction::Select, vec![c.clone(), a, b])),
+                            ),
                         },
                     ));
                 }
                 Multivector::from_terms(chosen)
             }
-            "max" | "min" => {
+            Builtin::Scalar(extremum @ (ScalarFunction::Max | ScalarFunction::Min)) => {
                 let a = self.scalar_argument(&x, &format!("`{function}`"), argument)?;
                 let b = self.scalar_argument(&values[1], &format!("`{function}`"), &arguments[1])?;
                 Multivector::scalar(match (a.as_constant(), b.as_constant()) {
                     (Some(a), Some(b)) => {
-                        Polynomial::constant(if a.less_than(b) == (function == "max") { b } else { a })
+                        Polynomial::constant(if a.less_than(b) == (extremum == ScalarFunction::Max) { b } else { a })
                     }
                     _ if a == b => a,
-                    _ if function == "max" => Polynomial::atom(self.atoms.intern(Atom::Max(a, b))),
-                    _ => Polynomial::atom(self.atoms.intern(Atom::Min(a, b))),
+                    _ => Polynomial::atom(self.atoms.intern(Atom::Call(extremum, vec![a, b]))),
                 })
             }
-            "sin" | "cos" => {
+            Builtin::Scalar(trigonometric @ (ScalarFunction::Sin | ScalarFunction::Cos)) => {
                 let s = self.scalar_argument(&x, &format!("`{function}`"), argument)?;
-                Multivector::scalar(match (s.is_zero(), function.as_str()) {
-                    (true, "sin") => Polynomial::zero(),
+                Multivector::scalar(match (s.is_zero(), trigonometric) {
+                    (true, ScalarFunction::Sin) => Polynomial::zero(),
                     (true, _) => Polynomial::constant(Rational::ONE),
-                    (false, "sin") => Polynomial::atom(self.atoms.intern(Atom::Sin(s))),
-                    (false, _) => Polynomial::atom(self.atoms.intern(Atom::Cos(s))),
+                    (false, _) => Polynomial::atom(self.atoms.intern(Atom::call(trigonometric, s))),
                 })
             }
-            "norm" => {
+            Builtin::Norm => {
                 // Squared from named coefficients: the expanded sum of squares of, say, a
                 // wedge's 2×2 determinants cancels catastrophically when the wedge is small.
                 let x = self.named_coefficients(&x);
@@ -446,7 +436,7 @@ impl Expander {
                 let magnitude = self.abs(square);
                 Multivector::scalar(self.sqrt(magnitude, argument)?)
             }
-            "inverse" => {
+            Builtin::Inverse => {
                 let square = self.product(x.clone(), x.reverse(), Product::Geometric);
                 let Some(norm) = square.as_scalar() else {
                     self.errors.spanned(
@@ -468,7 +458,8 @@ impl Expander {
                 }
                 self.divide(x.reverse(), norm, argument)?
             }
-            _ => return None,
+            // Answered above, from its unevaluated arguments (k must be a literal).
+            Builtin::Grade => return None,
         })
     }
 
@@ -597,7 +588,7 @@ impl Expander {
                 return Some(Polynomial::constant(root));
             }
         }
-        Some(Polynomial::atom(self.atoms.intern(Atom::Sqrt(s))))
+        Some(Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Sqrt, s))))
     }
 
     fn abs(&mut self, s: Polynomial) -> Polynomial {
@@ -610,6 +601,6 @@ impl Expander {
         if s.neg().is_nonnegative(&self.atoms) {
             return s.neg();
         }
-        Polynomial::atom(self.atoms.intern(Atom::Abs(s)))
+        Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Abs, s)))
     }
 }

@@ -2,22 +2,31 @@
 //! for grade errors and expanded to straight-line scalar arithmetic at compile time.
 //!
 //! Use it through `cga-core`, which re-exports it and defines the types it produces. The
-//! pipeline is one module per stage:
+//! pipeline is one module per stage, each a function the next one calls (`pipeline` below):
 //!
 //! ```text
-//! parse  → infer (blade sets, type checks) → expand (symbolic multivectors) → emit (scalar Rust)
+//! tokens ─parse─▶ Block ─expand─▶ Expansion ─optimise─▶ Optimised ─emit─▶ Emitted
+//!   (syn, spans kept)  (outputs as sparse        (one hash-consed     (let-bound scalar Rust,
+//!                       multivectors of exact     graph of factored     its source text and
+//!                       polynomials; every check  coefficients; the     operation count)
+//!                       on the way: `infer`)      operations counted)
 //! ```
 //!
-//! with the algebra beneath: `polynomial` (exact symbolic coefficients), `algebra` (the one
-//! product engine), `blade` (blade names, null ↔ orthonormal basis) and `types` (the
-//! named types' layouts).
+//! Beside the stages: `errors` (every error of a block, collected with its span),
+//! `functions` (the one table of built-in functions), `infer` (blade sets and the typed-let
+//! checks `expand` calls), and the algebra beneath: `polynomial` (exact symbolic
+//! coefficients and their rewrite facts), `algebra` (the one product engine), `blade` (blade
+//! names, null ↔ orthonormal basis) and `types` (the named types' layouts).
 #![forbid(unsafe_code)]
 
 mod algebra;
 mod blade;
 mod emit;
+mod errors;
 mod expand;
+mod functions;
 mod infer;
+mod optimise;
 mod parse;
 mod polynomial;
 mod types;
@@ -29,7 +38,8 @@ use quote::quote;
 fn pipeline(input: TokenStream) -> Result<emit::Emitted, syn::Error> {
     let block = parse::parse_block(input)?;
     let expansion = expand::expand(&block)?;
-    Ok(emit::emit(&expansion))
+    let graph = optimise::optimise(&expansion);
+    Ok(emit::emit(&expansion, graph))
 }
 
 /// The pipeline behind a panic guard: an internal bug still becomes a compile error.
@@ -59,7 +69,7 @@ fn expand_cga(input: TokenStream) -> TokenStream {
 fn expand_cga_expansion(input: TokenStream) -> TokenStream {
     match guarded(input) {
         Ok(emit::Emitted { source, operations, .. }) => {
-            let emit::OperationCount {
+            let optimise::OperationCount {
                 additions,
                 multiplications,
                 divisions,

@@ -6,6 +6,7 @@ use quote::ToTokens;
 use syn::parse::{Parse, ParseStream};
 use syn::{BinOp, Expr as RustExpr, Ident, Lit, Pat, Stmt, Type, UnOp};
 
+use crate::errors::Errors;
 use crate::polynomial::Rational;
 
 /// A whole `cga!` block.
@@ -53,42 +54,6 @@ pub enum BinaryOp {
     LeftContraction,
     /// `/` by a scalar
     Divide,
-}
-
-/// Collects every error of the block instead of stopping at the first.
-#[derive(Default)]
-pub struct Errors(Option<syn::Error>);
-
-impl Errors {
-    pub fn push(&mut self, error: syn::Error) {
-        match &mut self.0 {
-            Some(all) => all.combine(error),
-            None => self.0 = Some(error),
-        }
-    }
-
-    pub fn spanned(&mut self, tokens: impl ToTokens, message: impl std::fmt::Display) {
-        self.push(syn::Error::new_spanned(tokens, message));
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.0.is_none()
-    }
-
-    /// All errors so far with `last` added.
-    pub fn with(mut self, last: syn::Error) -> syn::Error {
-        match self.0.take() {
-            Some(mut all) => {
-                all.combine(last);
-                all
-            }
-            None => last,
-        }
-    }
-
-    pub fn into_result(self) -> Result<(), syn::Error> {
-        self.0.map_or(Ok(()), Err)
-    }
 }
 
 struct RawBlock(Vec<Stmt>);

@@ -11,6 +11,8 @@ use std::collections::btree_map::Entry;
 use std::collections::{BTreeMap, HashMap};
 use std::fmt;
 
+use crate::functions::ScalarFunction;
+
 /// An exact rational number. `den == 0` marks a value whose arithmetic overflowed `i128`;
 /// it is never zero and never one, and the expander reports it as an error.
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
@@ -213,22 +215,19 @@ pub enum Access {
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub enum Atom {
     /// A scalar read from the `param`-th Rust input.
-    Input {
-        param: usize,
-        access: Access,
-    },
-    Sqrt(Polynomial),
-    Abs(Polynomial),
-    Signum(Polynomial),
-    Sin(Polynomial),
-    Cos(Polynomial),
-    Max(Polynomial, Polynomial),
-    Min(Polynomial, Polynomial),
-    /// `select(c, a, b)`: `a` where `c ≥ 0`, else `b`.
-    Select(Polynomial, Polynomial, Polynomial),
+    Input { param: usize, access: Access },
+    /// A scalar function of the generated code (`crate::functions`), of its arguments.
+    Call(ScalarFunction, Vec<Polynomial>),
     /// A named temporary standing for a polynomial too large, or too often divided by, to
     /// inline (the design's "cut the expression graph").
     Cut(Polynomial),
+}
+
+impl Atom {
+    /// `function(argument)`.
+    pub fn call(function: ScalarFunction, argument: Polynomial) -> Atom {
+        Atom::Call(function, vec![argument])
+    }
 }
 
 /// A product of atom powers; exponents are non-zero and atoms sorted ascending.
@@ -427,27 +426,29 @@ impl Atoms {
         let one = Polynomial::constant(Rational::ONE);
         let mut product = None;
         let square = match &atom {
-            Atom::Sqrt(p) => Some(p.clone()),
-            Atom::Abs(p) => Some(p.mul(p, self)),
-            Atom::Signum(_) => Some(one),
-            Atom::Sin(p) => match p.half_angle_double() {
+            Atom::Call(ScalarFunction::Sqrt, p) => Some(p[0].clone()),
+            Atom::Call(ScalarFunction::Abs, p) => Some(p[0].mul(&p[0], self)),
+            Atom::Call(ScalarFunction::Signum, _) => Some(one),
+            Atom::Call(ScalarFunction::Sin, p) => match p[0].half_angle_double() {
                 Some(double) => {
-                    let cos = self.intern(Atom::Cos(p.clone()));
-                    let sin_double = Polynomial::atom(self.intern(Atom::Sin(double.clone())));
+                    let cos = self.intern(Atom::call(ScalarFunction::Cos, p[0].clone()));
+                    let sin_double = Polynomial::atom(self.intern(Atom::call(ScalarFunction::Sin, double.clone())));
                     product = Some((cos, sin_double.scale(half)));
-                    let cos_double = Polynomial::atom(self.intern(Atom::Cos(double)));
+                    let cos_double = Polynomial::atom(self.intern(Atom::call(ScalarFunction::Cos, double)));
                     Some(one.sub(&cos_double).scale(half))
                 }
                 None => {
-                    let cos = Polynomial::atom(self.intern(Atom::Cos(p.clone())));
+                    let cos = Polynomial::atom(self.intern(Atom::call(ScalarFunction::Cos, p[0].clone())));
                     Some(one.sub(&cos.mul(&cos, self)))
                 }
             },
-            Atom::Cos(p) => p.half_angle_double().map(|double| {
-                let cos_double = Polynomial::atom(self.intern(Atom::Cos(double)));
+            Atom::Call(ScalarFunction::Cos, p) => p[0].half_angle_double().map(|double| {
+                let cos_double = Polynomial::atom(self.intern(Atom::call(ScalarFunction::Cos, double)));
                 one.add(&cos_double).scale(half)
             }),
-            Atom::Input { .. } | Atom::Max(..) | Atom::Min(..) | Atom::Select(..) | Atom::Cut(_) => None,
+            Atom::Input { .. }
+            | Atom::Call(ScalarFunction::Max | ScalarFunction::Min | ScalarFunction::Select, _)
+            | Atom::Cut(_) => None,
         };
         let id = self.definitions.len() as AtomId;
         self.definitions.push(atom.clone());
@@ -474,9 +475,10 @@ impl Atoms {
 
     fn is_nonnegative(&self, id: AtomId) -> bool {
         match self.definition(id) {
-            Atom::Sqrt(_) | Atom::Abs(_) => true,
-            Atom::Max(a, b) => a.is_nonnegative(self) || b.is_nonnegative(self),
-            Atom::Min(a, b) | Atom::Select(_, a, b) => a.is_nonnegative(self) && b.is_nonnegative(self),
+            Atom::Call(ScalarFunction::Sqrt | ScalarFunction::Abs, _) => true,
+            Atom::Call(ScalarFunction::Max, p) => p[0].is_nonnegative(self) || p[1].is_nonnegative(self),
+            Atom::Call(ScalarFunction::Min, p) => p[0].is_nonnegative(self) && p[1].is_nonnegative(self),
+            Atom::Call(ScalarFunction::Select, p) => p[1].is_nonnegative(self) && p[2].is_nonnegative(self),
             _ => false,
         }
     }
@@ -556,10 +558,13 @@ mod tests {
         assert_eq!(half.half_angle_double(), Some(x.add(&y)));
         assert_eq!(x.half_angle_double(), None);
         assert_eq!(x.scale(Rational::new(1, 3)).half_angle_double(), None);
-        let sin = Polynomial::atom(atoms.intern(Atom::Sin(half.clone())));
-        let cos = Polynomial::atom(atoms.intern(Atom::Cos(half)));
+        let sin = Polynomial::atom(atoms.intern(Atom::call(ScalarFunction::Sin, half.clone())));
+        let cos = Polynomial::atom(atoms.intern(Atom::call(ScalarFunction::Cos, half)));
         let whole = |atoms: &mut Atoms, atom| Polynomial::atom(atoms.intern(atom));
-        let (sin_whole, cos_whole) = (whole(&mut atoms, Atom::Sin(x.add(&y))), whole(&mut atoms, Atom::Cos(x.add(&y))));
+        let (sin_whole, cos_whole) = (
+            whole(&mut atoms, Atom::call(ScalarFunction::Sin, x.add(&y))),
+            whole(&mut atoms, Atom::call(ScalarFunction::Cos, x.add(&y))),
+        );
         assert_eq!(sin.mul(&cos, &atoms), sin_whole.scale(Rational::new(1, 2)));
         assert_eq!(cos.mul(&cos, &atoms).sub(&sin.mul(&sin, &atoms)), cos_whole);
         assert_eq!(cos.mul(&cos, &atoms).add(&sin.mul(&sin, &atoms)), Polynomial::constant(Rational::ONE));
@@ -570,10 +575,10 @@ mod tests {
         let mut atoms = Atoms::default();
         let x = atoms.intern(Atom::Input { param: 0, access: Access::Whole });
         let x = Polynomial::atom(x);
-        let root = Polynomial::atom(atoms.intern(Atom::Sqrt(x.clone())));
+        let root = Polynomial::atom(atoms.intern(Atom::call(ScalarFunction::Sqrt, x.clone())));
         assert_eq!(root.mul(&root, &atoms), x);
-        let sin = Polynomial::atom(atoms.intern(Atom::Sin(x.clone())));
-        let cos = Polynomial::atom(atoms.intern(Atom::Cos(x.clone())));
+        let sin = Polynomial::atom(atoms.intern(Atom::call(ScalarFunction::Sin, x.clone())));
+        let cos = Polynomial::atom(atoms.intern(Atom::call(ScalarFunction::Cos, x.clone())));
         let one = sin.mul(&sin, &atoms).add(&cos.mul(&cos, &atoms));
         assert_eq!(one, Polynomial::constant(Rational::ONE));
         let inverse_root = root.single_term_recip().unwrap();
