@@ -298,9 +298,12 @@ macro_rules! arm_solver {
                 // square of the expansion far from overflow and underflow, whatever the units.
                 // (The same arithmetic as `solve_many`'s lanes, so both give the same poses.)
                 let UnitArm { inverse_scale, prescale, .. } = self.unit;
-                let p = pw * inverse_scale;
-                let d = p.length();
-                let n = p * (1.0 / d);
+                // |pw|² is the one `solve`'s check computed (LLVM shares it); the direction
+                // needs no scaling, the distance one multiplication. A square that overflows
+                // gives n = 0 and one that underflows d = 0: both leave for `solve_rare`.
+                let root = pw.length_squared().sqrt();
+                let n = pw * (1.0 / root);
+                let d = root * inverse_scale;
                 // The rare cases leave by a branch, not by selects that every solve would wait for.
                 if prescale != 1.0 || d < ZERO_WRIST || (n.x.abs() <= AXIS && n.y.abs() <= AXIS) {
                     return self.solve_rare(pw, swivel);
@@ -452,6 +455,10 @@ macro_rules! arm_solver {
             #[inline(always)]
             fn unit(&self) -> UnitArm<$t> {
                 self.unit
+            }
+            #[inline(always)]
+            fn prescaled(&self) -> bool {
+                self.unit.prescale != 1.0
             }
             fn padding(&self) -> $Vec3 {
                 let (min, max) = self.reach();

@@ -62,6 +62,8 @@ pub(crate) trait BatchArm {
     fn check(&self, pw: Self::Vec3, swivel: Self::Scalar) -> Result<(), IkError>;
     /// The lengths in units of `L1 + L2`, and how targets are scaled to them.
     fn unit(&self) -> UnitArm<Self::Scalar>;
+    /// Whether targets are prescaled (an arm so short that `1 / (L1 + L2)` overflows).
+    fn prescaled(&self) -> bool;
     /// A reachable target, to pad the last chunk with.
     fn padding(&self) -> Self::Vec3;
     /// The pose of a reachable target, as `solve` computes it.
@@ -296,16 +298,16 @@ fn solve_chunk<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[ScalarO
     let unit = arm.unit();
     let splat = |value: ScalarOf<L>| L::from_f64(value.into());
     let [x, y, z, swivel] = L::gather(targets, swivels);
-    // In units of L1 + L2, by the same two multiplications as `solve`.
-    let (prescale, inverse_scale) = (splat(unit.prescale), splat(unit.inverse_scale));
-    let (x, y, z) = (x * prescale * inverse_scale, y * prescale * inverse_scale, z * prescale * inverse_scale);
-    let d = (x * x + y * y + z * z).sqrt();
-    let inverse_d = L::from_f64(1.0) / d;
-    let (x, y, z) = (x * inverse_d, y * inverse_d, z * inverse_d);
-    // A wrist at the shoulder, a target on the Z axis or a swivel beyond the lanes' sine
-    // (rare): the chunk is solved lane by lane by `solve` itself, so the lanes need no
-    // selects for them.
-    if d.any_less(L::Arm::ZERO_WRIST)
+    // The direction and the distance in units of L1 + L2, by `solve`'s operations.
+    let root = (x * x + y * y + z * z).sqrt();
+    let inverse_root = L::from_f64(1.0) / root;
+    let (x, y, z) = (x * inverse_root, y * inverse_root, z * inverse_root);
+    let d = root * splat(unit.inverse_scale);
+    // An arm so short that it is prescaled, a wrist at the shoulder, a target on the Z axis
+    // or a swivel beyond the lanes' sine (rare): the chunk is solved lane by lane by `solve`
+    // itself, so the lanes need no selects for them.
+    if arm.prescaled()
+        || d.any_less(L::Arm::ZERO_WRIST)
         || x.abs().max(y.abs()).any_at_most(L::Arm::AXIS)
         || (-swivel.abs()).any_less(-L::Arm::SIN_COS_LIMIT)
     {
