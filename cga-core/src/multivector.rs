@@ -1,8 +1,8 @@
 //! The dense reference multivector: all 32 blades, products computed at run time from
 //! bitmasks. It is written independently of the macro's engine and serves as the oracle the
-//! tests compare `cga!` against, and as the "generic GA library" baseline in benchmarks.
+//! tests compare `cga!` against (the benchmarks' generic GA library is the `clifford` crate's).
 
-use core::ops::{Add, BitXor, Mul, Neg, Shl, Sub};
+use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Neg, Shl, Shr, Sub};
 
 use crate::Scalar;
 
@@ -10,7 +10,8 @@ use crate::Scalar;
 ///
 /// `coefficients[mask]` is the coefficient of the blade whose bits 0..=4 name `e1 e2 e3 e4
 /// e5` (`e4² = 1`, `e5² = −1`); the null vectors are `e0 = ½(e5 − e4)` and `einf = e4 + e5`.
-/// Operators: `+ -`, `*` (geometric), `^` (outer), `<<` (left contraction), as in `cga!`.
+/// Operators: `+ -`, `*` (geometric), `^` (outer), `<<` (left contraction), `>>` (right
+/// contraction), `|` (inner) and `&` (meet), as in `cga!`.
 ///
 /// ```
 /// use cga_core::Multivector;
@@ -19,6 +20,10 @@ use crate::Scalar;
 /// let einf = Multivector::<f64>::blade("einf").unwrap();
 /// assert_eq!((e0 << einf).scalar_part(), -1.0);
 /// assert_eq!(e0 * einf + einf * e0, Multivector::scalar(-2.0));
+/// let (e1, e12) = (Multivector::<f64>::blade("e1").unwrap(), Multivector::<f64>::blade("e12").unwrap());
+/// assert_eq!(e12 >> e1, -Multivector::blade("e2").unwrap()); // e12 ⌊ e1 = −e2
+/// assert_eq!(e12 | e1, e12 >> e1);                            // grade |2 − 1|
+/// assert_eq!(e1.dual().undual(), e1);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Multivector<T> {
@@ -163,6 +168,22 @@ impl<T: Scalar> Multivector<T> {
         self.product(other, |ga, gb, gr| gb >= ga && gr == gb - ga)
     }
 
+    /// The right contraction `A ⌊ B`: the grade `a − b` part of each blade product.
+    pub fn right_contraction(&self, other: &Self) -> Self {
+        self.product(other, |ga, gb, gr| ga >= gb && gr == ga - gb)
+    }
+
+    /// The inner product of pygae/clifford's `|`: the grade `|a − b|` part of each product of
+    /// blades of grades `a, b ≥ 1`, and 0 where either is a scalar.
+    pub fn inner(&self, other: &Self) -> Self {
+        self.product(other, |ga, gb, gr| ga >= 1 && gb >= 1 && gr == ga.abs_diff(gb))
+    }
+
+    /// The regressive product (meet) `undual(dual(A) ∧ dual(B))`.
+    pub fn meet(&self, other: &Self) -> Self {
+        self.dual().outer(&other.dual()).undual()
+    }
+
     /// The grade-`k` part.
     pub fn grade(&self, k: u32) -> Self {
         let mut m = Self::zero();
@@ -193,6 +214,16 @@ impl<T: Scalar> Multivector<T> {
         let mut pseudoscalar = Self::zero();
         pseudoscalar.coefficients[31] = T::from_f64(1.0);
         -self.left_contraction(&pseudoscalar)
+    }
+
+    /// The inverse of [`Self::dual`]: `undual(A) = A ⌋ I = −dual(A)` (as `dual∘dual = −1`).
+    pub fn undual(&self) -> Self {
+        -self.dual()
+    }
+
+    /// `A / norm(A)`.
+    pub fn normalize(&self) -> Self {
+        self.scale(T::from_f64(1.0) / self.norm())
     }
 
     /// `sqrt(|⟨A ~A⟩₀|)`.
@@ -250,6 +281,27 @@ impl<T: Scalar> Shl for Multivector<T> {
     type Output = Self;
     fn shl(self, other: Self) -> Self {
         self.left_contraction(&other)
+    }
+}
+
+impl<T: Scalar> Shr for Multivector<T> {
+    type Output = Self;
+    fn shr(self, other: Self) -> Self {
+        self.right_contraction(&other)
+    }
+}
+
+impl<T: Scalar> BitOr for Multivector<T> {
+    type Output = Self;
+    fn bitor(self, other: Self) -> Self {
+        self.inner(&other)
+    }
+}
+
+impl<T: Scalar> BitAnd for Multivector<T> {
+    type Output = Self;
+    fn bitand(self, other: Self) -> Self {
+        self.meet(&other)
     }
 }
 

@@ -43,6 +43,10 @@ pub enum Product {
     Geometric,
     Outer,
     LeftContraction,
+    /// `a ⌊ b`: the grade `a − b` part.
+    RightContraction,
+    /// pygae/clifford's `|`: the grade `|a − b|` part of blades of grades ≥ 1.
+    Inner,
     /// The scalar part only (`scalar(a * b)` without computing the rest).
     Scalar,
 }
@@ -53,6 +57,8 @@ impl Product {
             Product::Geometric => true,
             Product::Outer => grade_result == grade_a + grade_b,
             Product::LeftContraction => grade_b >= grade_a && grade_result == grade_b - grade_a,
+            Product::RightContraction => grade_a >= grade_b && grade_result == grade_a - grade_b,
+            Product::Inner => grade_a >= 1 && grade_b >= 1 && grade_result == grade_a.abs_diff(grade_b),
             Product::Scalar => grade_result == 0,
         }
     }
@@ -163,6 +169,11 @@ impl Multivector {
     pub fn dual(&self, atoms: &Atoms) -> Multivector {
         let pseudoscalar = Multivector::blade(PSEUDOSCALAR, Rational::ONE);
         self.product(&pseudoscalar, Product::LeftContraction, atoms).neg()
+    }
+
+    /// `undual(x) = x ⌋ I`, the inverse of [`Self::dual`] (`dual ∘ dual = −1`).
+    pub fn undual(&self, atoms: &Atoms) -> Multivector {
+        self.dual(atoms).neg()
     }
 
     /// The largest number of terms in any coefficient (the size bound for cuts).

@@ -213,7 +213,7 @@ impl Expander {
             ExprKind::Binary(op, left, right) => {
                 let (left_value, right_value) = (self.evaluate(left), self.evaluate(right));
                 let (left_value, right_value) = (left_value?, right_value?);
-                self.binary(*op, left_value, right_value, right)?
+                self.binary(*op, (left_value, left), (right_value, right))?
             }
             ExprKind::Call(name, arguments) => self.call(name, arguments, expr)?,
         };
@@ -277,9 +277,8 @@ impl Expander {
     fn binary(
         &mut self,
         op: BinaryOp,
-        left: Multivector,
-        right: Multivector,
-        right_expr: &Expr,
+        (left, left_expr): (Multivector, &Expr),
+        (right, right_expr): (Multivector, &Expr),
     ) -> Option<Multivector> {
         Some(match op {
             BinaryOp::Add => left.add(&right),
@@ -287,6 +286,21 @@ impl Expander {
             BinaryOp::Geometric => self.product(left, right, Product::Geometric),
             BinaryOp::Outer => self.product(left, right, Product::Outer),
             BinaryOp::LeftContraction => self.product(left, right, Product::LeftContraction),
+            BinaryOp::RightContraction => self.product(left, right, Product::RightContraction),
+            BinaryOp::Inner => self.product(left, right, Product::Inner),
+            BinaryOp::Meet => {
+                for (value, expr) in [(&left, left_expr), (&right, right_expr)] {
+                    if value.terms().all(|(mask, _)| mask == 0) {
+                        self.errors.spanned(
+                            &expr.tokens,
+                            "`&` (the meet) needs blades of grade 1 or more on both sides; this side is a scalar",
+                        );
+                        return None;
+                    }
+                }
+                let (left, right) = (left.dual(&self.atoms), right.dual(&self.atoms));
+                self.product(left, right, Product::Outer).undual(&self.atoms)
+            }
             BinaryOp::Divide => {
                 let divisor = self.scalar_argument(&right, "`/`", right_expr)?;
                 self.divide(left, divisor, right_expr)?
@@ -323,8 +337,18 @@ impl Expander {
     fn call(&mut self, name: &Ident, arguments: &[Expr], call: &Expr) -> Option<Multivector> {
         let function = name.to_string();
         let Some(row) = functions::lookup(&function) else {
-            self.errors
-                .spanned(name, format!("unknown cga! function `{function}`; the functions are {}", functions::names()));
+            let hint = match function.as_str() {
+                "meet" => " (the meet is the operator `a & b`)",
+                "normal" | "normalise" | "normalized" => " (`normalize(x)` is `x / norm(x)`)",
+                "right_contraction" | "left_contraction" | "inner" => {
+                    " (the products are the operators `<<`, `>>` and `|`)"
+                }
+                _ => "",
+            };
+            self.errors.spanned(
+                name,
+                format!("unknown cga! function `{function}`{hint}; the functions are {}", functions::names()),
+            );
             return None;
         };
         if !row.arities.contains(&arguments.len()) {
@@ -343,6 +367,7 @@ impl Expander {
         let x = values[0].clone();
         Some(match row.builtin {
             Builtin::Dual => x.dual(&self.atoms),
+            Builtin::Undual => x.undual(&self.atoms),
             Builtin::Reverse => x.reverse(),
             Builtin::ScalarPart => x.grade_part(0),
             Builtin::Up => {
@@ -428,13 +453,17 @@ impl Expander {
                     (false, _) => Polynomial::atom(self.atoms.intern(Atom::call(trigonometric, s))),
                 })
             }
-            Builtin::Norm => {
-                // Squared from named coefficients: the expanded sum of squares of, say, a
-                // wedge's 2×2 determinants cancels catastrophically when the wedge is small.
-                let x = self.named_coefficients(&x);
-                let square = self.product(x.clone(), x.reverse(), Product::Scalar).coefficient(0);
-                let magnitude = self.abs(square);
-                Multivector::scalar(self.sqrt(magnitude, argument)?)
+            Builtin::Norm => Multivector::scalar(self.norm(&x, argument)?),
+            Builtin::Normalize => {
+                let norm = self.norm(&x, argument)?;
+                if norm.is_zero() {
+                    self.errors.spanned(
+                        &argument.tokens,
+                        "`normalize` of a value whose norm is exactly 0 (a null vector or blade, or 0 itself)",
+                    );
+                    return None;
+                }
+                self.divide(x, norm, argument)?
             }
             Builtin::Inverse => {
                 let square = self.product(x.clone(), x.reverse(), Product::Geometric);
@@ -576,6 +605,15 @@ impl Expander {
             return None;
         };
         Some(x?.grade_part(grade))
+    }
+
+    /// `norm(x) = √|⟨x ~x⟩₀|`, squared from named coefficients: the expanded sum of squares
+    /// of, say, a wedge's 2×2 determinants cancels catastrophically when the wedge is small.
+    fn norm(&mut self, x: &Multivector, argument: &Expr) -> Option<Polynomial> {
+        let x = self.named_coefficients(x);
+        let square = self.product(x.clone(), x.reverse(), Product::Scalar).coefficient(0);
+        let magnitude = self.abs(square);
+        self.sqrt(magnitude, argument)
     }
 
     fn sqrt(&mut self, s: Polynomial, expr: &Expr) -> Option<Polynomial> {

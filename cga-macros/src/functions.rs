@@ -58,6 +58,7 @@ impl ScalarFunction {
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum Builtin {
     Dual,
+    Undual,
     Reverse,
     Grade,
     /// `scalar(x)`, the grade-0 part.
@@ -67,6 +68,8 @@ pub enum Builtin {
     Cut,
     Unit,
     Norm,
+    /// `x / norm(x)`.
+    Normalize,
     Inverse,
     /// A function of scalars that stays in the generated code.
     Scalar(ScalarFunction),
@@ -87,6 +90,7 @@ pub struct Function {
 /// Every built-in function, in the order the errors list them.
 pub const FUNCTIONS: &[Function] = &[
     Function { name: "dual", builtin: Builtin::Dual, arities: &[1], expected: "1" },
+    Function { name: "undual", builtin: Builtin::Undual, arities: &[1], expected: "1" },
     Function { name: "reverse", builtin: Builtin::Reverse, arities: &[1], expected: "1" },
     Function { name: "grade", builtin: Builtin::Grade, arities: &[2], expected: "2" },
     Function { name: "scalar", builtin: Builtin::ScalarPart, arities: &[1], expected: "1" },
@@ -108,6 +112,7 @@ pub const FUNCTIONS: &[Function] = &[
     scalar("min", ScalarFunction::Min, 2),
     scalar("select", ScalarFunction::Select, 3),
     Function { name: "norm", builtin: Builtin::Norm, arities: &[1], expected: "1" },
+    Function { name: "normalize", builtin: Builtin::Normalize, arities: &[1], expected: "1" },
     Function { name: "inverse", builtin: Builtin::Inverse, arities: &[1], expected: "1" },
 ];
 

@@ -273,10 +273,25 @@ mod never_panics {
             .prop_map(str::to_string);
         leaf.prop_recursive(5, 48, 2, |inner| {
             prop_oneof![
-                (inner.clone(), prop::sample::select(vec!["+", "-", "*", "^", "<<", "/"]), inner.clone())
+                (
+                    inner.clone(),
+                    prop::sample::select(vec!["+", "-", "*", "^", "<<", ">>", "|", "&", "/"]),
+                    inner.clone()
+                )
                     .prop_map(|(a, op, b)| format!("({a} {op} {b})")),
                 (
-                    prop::sample::select(vec!["dual", "reverse", "scalar", "sqrt", "abs", "norm", "inverse", "sin"]),
+                    prop::sample::select(vec![
+                        "dual",
+                        "undual",
+                        "reverse",
+                        "scalar",
+                        "sqrt",
+                        "abs",
+                        "norm",
+                        "normalize",
+                        "inverse",
+                        "sin"
+                    ]),
                     inner
                 )
                     .prop_map(|(f, a)| format!("{f}({a})")),

@@ -52,6 +52,12 @@ pub enum BinaryOp {
     Outer,
     /// `<<`
     LeftContraction,
+    /// `>>`
+    RightContraction,
+    /// `|`
+    Inner,
+    /// `&`, the meet
+    Meet,
     /// `/` by a scalar
     Divide,
 }
@@ -207,15 +213,14 @@ fn parse_expr(expr: RustExpr, errors: &mut Errors) -> Option<Expr> {
                 BinOp::BitXor(_) => BinaryOp::Outer,
                 BinOp::Shl(_) => BinaryOp::LeftContraction,
                 BinOp::Div(_) => BinaryOp::Divide,
-                BinOp::Shr(op) => {
-                    errors.spanned(op, "`>>` (right contraction) is not part of cga!: write `reverse(reverse(b) << reverse(a))`, or swap the operands of `<<`");
-                    return None;
-                }
+                BinOp::Shr(_) => BinaryOp::RightContraction,
+                BinOp::BitOr(_) => BinaryOp::Inner,
+                BinOp::BitAnd(_) => BinaryOp::Meet,
                 op => {
                     errors.spanned(
                         op,
                         "not an operator of cga!: the operators are `+ -`, `*` (geometric), `^` (outer), \
-                         `<<` (left contraction) and `/` by a scalar",
+                         `<<` and `>>` (left and right contraction), `|` (inner), `&` (meet) and `/` by a scalar",
                     );
                     return None;
                 }

@@ -118,3 +118,58 @@ fn points_convert_from_glam_and_embed_as_null_vectors() {
     assert_eq!(Vec3::new(sphere.e1, sphere.e2, sphere.e3), Vec3::from(p));
     assert_relative_eq!(sphere.einf, 0.5 * Vec3::from(p).length_squared());
 }
+
+proptest! {
+    /// `(a ^ b ^ einf) & plane` is the flat point where the line through `a` and `b` meets
+    /// the plane through `p`, `q`, `r`: proportional to `up(x) ^ einf` at the intersection `x`.
+    #[test]
+    fn a_line_meets_a_plane_in_their_flat_point(
+        a in prop::array::uniform3(-3.0..3.0f64),
+        b in prop::array::uniform3(-3.0..3.0f64),
+        normal in prop::array::uniform3(-1.0..1.0f64),
+        offset in -2.0..2.0f64,
+    ) {
+        let (a, b, normal) = (DVec3::from(a), DVec3::from(b), DVec3::from(normal));
+        prop_assume!(normal.length() > 0.1 && (b - a).length() > 0.1);
+        let n = normal.normalize();
+        prop_assume!((b - a).normalize().dot(n).abs() > 0.1); // not parallel
+        // Three points of the plane n·x = offset.
+        let u = n.any_orthonormal_vector();
+        let v = n.cross(u);
+        let [p, q, r] = [n * offset, n * offset + u, n * offset + v];
+        let meet: Multivector<f64> = cga! {
+            let line = up(a.x, a.y, a.z) ^ up(b.x, b.y, b.z) ^ einf;
+            let plane = up(p.x, p.y, p.z) ^ up(q.x, q.y, q.z) ^ up(r.x, r.y, r.z) ^ einf;
+            let flat: Multivector = line & plane;
+            flat
+        };
+        let t = (offset - a.dot(n)) / (b - a).dot(n);
+        let x = a + (b - a) * t;
+        let expected = Multivector::up(x.x, x.y, x.z) ^ Multivector::blade("einf").unwrap();
+        // The flat point's weight: its e1inf… part over the expected one's, at the largest.
+        let index = (0..32).max_by(|&i, &j| expected.coefficients[i].abs().total_cmp(&expected.coefficients[j].abs())).unwrap();
+        let weight = meet.coefficients[index] / expected.coefficients[index];
+        prop_assert!(weight.abs() > 1e-9, "the meet is 0: {meet:?}");
+        for (m, e) in meet.coefficients.iter().zip(&expected.coefficients) {
+            prop_assert!((m - weight * e).abs() <= 1e-9 * (1.0 + weight.abs()), "{meet:?} vs {weight} × {expected:?}");
+        }
+    }
+
+    /// `a >> b` is `reverse(reverse(b) << reverse(a))`, and `a | b` is `<<` or `>>` by the grades.
+    #[test]
+    fn right_contraction_and_inner_product_by_the_left_contraction(values in prop::array::uniform12(-2.0..2.0f64)) {
+        let [a1, a2, a3, a4, a5, a6, b1, b2, b3, b4, b5, b6] = values;
+        let (right, by_reverses, inner, left): (Multivector<f64>, Multivector<f64>, Multivector<f64>, Multivector<f64>) = cga! {
+            let a = a1 * e12 + a2 * e23 + a3 * e0inf + a4 * e1inf + a5 * e123 + a6 * e2;
+            let b = b1 * e1 + b2 * e3 + b3 * einf + b4 * e0 + b5 * e2 + b6 * e12;
+            let right: Multivector = a >> b;
+            let by_reverses: Multivector = reverse(reverse(b) << reverse(a));
+            let inner: Multivector = grade(a, 2) | grade(b, 1);
+            let negated_left: Multivector = -(grade(b, 1) << grade(a, 2));
+            (right, by_reverses, inner, negated_left)
+        };
+        prop_assert!(right.coefficients.iter().zip(&by_reverses.coefficients).all(|(x, y)| (x - y).abs() < 1e-12));
+        // For a bivector A and a vector b, A | b = A ⌊ b = −(b ⌋ A).
+        prop_assert!(inner.coefficients.iter().zip(&left.coefficients).all(|(x, y)| (x - y).abs() < 1e-12));
+    }
+}

@@ -77,10 +77,11 @@ macro_rules! binary_operator {
     };
 }
 
-macro_rules! all_types {
+/// Every named type but `Scalar` (the meet of a scalar is a compile error), as the rows
+/// `name: Rust type = cga! type` that the test macros take.
+macro_rules! types_but_scalar {
     ($callback:ident $($args:tt)*) => {
         $callback!($($args)* [
-            scalar: f64 = Scalar,
             vector: Vector<f64> = Vector,
             point: Point<f64> = Point,
             sphere: Sphere<f64> = Sphere,
@@ -95,11 +96,28 @@ macro_rules! all_types {
     };
 }
 
+/// Every named type.
+macro_rules! all_types {
+    ($callback:ident $($args:tt)*) => {
+        types_but_scalar!(with_scalar ($callback $($args)*));
+    };
+}
+
+/// `Scalar`'s row, then `rows`.
+macro_rules! with_scalar {
+    (($callback:ident $($args:tt)*) [$($rows:tt)*]) => {
+        $callback!($($args)* [scalar: f64 = Scalar, $($rows)*]);
+    };
+}
+
 all_types!(binary_operator add +);
 all_types!(binary_operator subtract -);
 all_types!(binary_operator geometric *);
 all_types!(binary_operator outer ^);
 all_types!(binary_operator left_contraction <<);
+all_types!(binary_operator right_contraction >>);
+all_types!(binary_operator inner |);
+types_but_scalar!(binary_operator meet &);
 
 /// The functions that take any type, per type.
 macro_rules! unary_functions {
@@ -111,6 +129,12 @@ macro_rules! unary_functions {
                 #[test]
                 fn dual() {
                     check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = dual(a); r }, |a| a.dual());
+                }
+
+                #[test]
+                fn undual() {
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = undual(a); r }, |a| a.undual());
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = undual(dual(a)); r }, |a| a);
                 }
 
                 #[test]
@@ -170,6 +194,44 @@ macro_rules! unary_functions {
 mod unary {
     use super::*;
     all_types!(unary_functions);
+}
+
+/// `normalize(x) = x / norm(x)`, for the types whose values are not all null (a `Point`'s
+/// norm is exactly 0: a compile error). Against `x` scaled by `cga!`'s own norm: where
+/// `⟨x ~x⟩₀` nearly cancels (the metric is indefinite), two ways of computing it differ by
+/// more than the tolerance, and that is `norm`'s test, not this one.
+macro_rules! normalize {
+    ([$($a:ident: $ta:ty = $ca:ident),*]) => {
+        $(
+            #[test]
+            fn $a() {
+                check_unary::<$ta>(
+                    |a| {
+                        let n: f64 = cga! { let a: $ca = a; norm(a) };
+                        let r: Multivector<f64> = cga! { let a: $ca = a; let r: Multivector = normalize(a); r };
+                        r.scale(n)
+                    },
+                    |a| a,
+                );
+            }
+        )*
+    };
+}
+
+mod normalize {
+    use super::*;
+    normalize!([
+        scalar: f64 = Scalar,
+        vector: Vector<f64> = Vector,
+        sphere: Sphere<f64> = Sphere,
+        origin_sphere: OriginSphere<f64> = OriginSphere,
+        plane: Plane<f64> = Plane,
+        line: Line<f64> = Line,
+        circle: Circle<f64> = Circle,
+        point_pair: PointPair<f64> = PointPair,
+        rotor: Rotor<f64> = Rotor,
+        multivector: Multivector<f64> = Multivector
+    ]);
 }
 
 /// `inverse` for the types whose values are all blades or versors.

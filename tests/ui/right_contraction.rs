@@ -1,6 +1,0 @@
-use cga_core::{cga, Vector};
-
-fn main() {
-    let x = 1.0f64;
-    let _: Vector<f64> = cga! { (x * e12) >> e2 };
-}
