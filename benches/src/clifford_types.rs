@@ -12,7 +12,7 @@
 //! (`RoundPoint`), its dual circles, lines and point pairs grade 2 (`Dipole`), its rotors
 //! even (`Motor`). The paper's dual is `−x ⌋ I` with `I = e12345`, clifford's
 //! `left_contract` with its `Pseudoscalar`; `sandwich` is `m x ~m`. The same steps and
-//! formulas as `ik/src/core.rs` and [`crate::dense_ga`].
+//! formulas as `ik/src/kernel.rs` and [`crate::dense_ga`].
 
 use clifford::ops::{LeftContract, Sandwich, Wedge};
 use clifford::scalar::Float;

@@ -1,7 +1,7 @@
 //! The `ik` block's algorithm on a general-purpose run-time multivector: the `clifford`
 //! crate's `Multivector<T, Conformal3>`, all 32 blades in every value and every product a
 //! loop over pairs of non-zero blades — the cost a generic GA library pays and `cga!`'s
-//! specialisation removes. Same steps, same formulas as `ik/src/core.rs`.
+//! specialisation removes. Same steps, same formulas as `ik/src/kernel.rs`.
 //!
 //! `Conformal3` is `e1 e2 e3 e+ e−` with `e+² = +1`, `e−² = −1`: the paper's `e4`, `e5`, so
 //! `e0 = ½(e5 − e4)` and `einf = e4 + e5` as in `cga-core`. Blade `i` of a multivector is the

@@ -37,12 +37,12 @@
 #![warn(missing_docs)]
 
 mod batch;
-mod core;
 mod error;
+mod kernel;
 mod sin_cos;
 mod solver;
 
-pub use crate::core::EXPANSION;
+pub use crate::kernel::EXPANSION;
 pub use batch::BatchError;
 pub use error::IkError;
 pub use solver::{solve, solve_f64, Arm, ArmPose, ArmPose7, DArm, DArmPose, DArmPose7};

@@ -2,7 +2,7 @@
 
 use glam::{DQuat, DVec3, Quat, Vec3};
 
-use crate::core::solve_arm;
+use crate::kernel::solve_arm;
 use crate::IkError;
 
 /// An arm's lengths as the `cga!` kernel takes them, in units of `L1 + L2`.

@@ -10,7 +10,7 @@ use core::fmt;
 use cga_core::Scalar;
 use glam::{DVec3, Vec3};
 
-use crate::core::solve_arm;
+use crate::kernel::solve_arm;
 use crate::solver::UnitArm;
 use crate::{Arm, ArmPose, DArm, DArmPose, IkError};
 

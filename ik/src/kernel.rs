@@ -1,4 +1,5 @@
-//! The paper's algorithm as one `cga!` block, generic over the scalar type.
+//! The kernel: the paper's algorithm as one `cga!` block, generic over the scalar type (the solver
+//! and the batch's lanes instantiate it).
 
 use cga_core::{cga_fn, Rotor, Vector};
 
