@@ -359,7 +359,7 @@ impl Expander {
             return None;
         }
         if row.builtin == Builtin::Grade {
-            return self.grade(&arguments[0], &arguments[1]);
+            return self.grade(&arguments[0], &arguments[1..]);
         }
         let values: Vec<Option<Multivector>> = arguments.iter().map(|a| self.evaluate(a)).collect();
         let values: Vec<Multivector> = values.into_iter().collect::<Option<_>>()?;
@@ -591,20 +591,36 @@ impl Expander {
         }
     }
 
-    fn grade(&mut self, value: &Expr, k: &Expr) -> Option<Multivector> {
+    /// `grade(x, k1, k2, …)`: the sum of the grade-`k` parts, each `k` a distinct integer
+    /// literal from 0 to 5.
+    fn grade(&mut self, value: &Expr, ks: &[Expr]) -> Option<Multivector> {
         let x = self.evaluate(value);
-        let ExprKind::Number(n) = &k.kind else {
-            self.errors.spanned(&k.tokens, "the grade in `grade(x, k)` must be an integer literal from 0 to 5");
+        let mut grades = Vec::new();
+        for k in ks {
+            let ExprKind::Number(n) = &k.kind else {
+                self.errors.spanned(&k.tokens, "the grade in `grade(x, k)` must be an integer literal from 0 to 5");
+                continue;
+            };
+            let Some(grade) = (0..=5).find(|&g| *n == Rational::integer(g as i128)) else {
+                self.errors.spanned(
+                    &k.tokens,
+                    format!(
+                        "there is no grade {n:?} in 5D conformal geometric algebra: `grade(x, k)` takes k from 0 to 5"
+                    ),
+                );
+                continue;
+            };
+            if grades.contains(&grade) {
+                self.errors.spanned(&k.tokens, format!("grade {grade} is listed twice"));
+                continue;
+            }
+            grades.push(grade);
+        }
+        if grades.len() != ks.len() {
             return None;
-        };
-        let Some(grade) = (0..=5).find(|&g| *n == Rational::integer(g as i128)) else {
-            self.errors.spanned(
-                &k.tokens,
-                format!("there is no grade {n:?} in 5D conformal geometric algebra: `grade(x, k)` takes k from 0 to 5"),
-            );
-            return None;
-        };
-        Some(x?.grade_part(grade))
+        }
+        let x = x?;
+        Some(grades.into_iter().fold(Multivector::default(), |sum, grade| sum.add(&x.grade_part(grade))))
     }
 
     /// `norm(x) = √|⟨x ~x⟩₀|`, squared from named coefficients: the expanded sum of squares

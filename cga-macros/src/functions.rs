@@ -92,7 +92,12 @@ pub const FUNCTIONS: &[Function] = &[
     Function { name: "dual", builtin: Builtin::Dual, arities: &[1], expected: "1" },
     Function { name: "undual", builtin: Builtin::Undual, arities: &[1], expected: "1" },
     Function { name: "reverse", builtin: Builtin::Reverse, arities: &[1], expected: "1" },
-    Function { name: "grade", builtin: Builtin::Grade, arities: &[2], expected: "2" },
+    Function {
+        name: "grade",
+        builtin: Builtin::Grade,
+        arities: &[2, 3, 4, 5, 6, 7],
+        expected: "2 to 7 (a value and its grades)",
+    },
     Function { name: "scalar", builtin: Builtin::ScalarPart, arities: &[1], expected: "1" },
     Function { name: "up", builtin: Builtin::Up, arities: &[3, 1], expected: "3 (x, y, z) or 1 (a Vector)" },
     Function { name: "down", builtin: Builtin::Down, arities: &[1], expected: "1" },

@@ -155,6 +155,11 @@ macro_rules! unary_functions {
                     check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 3); r }, |a| a.grade(3));
                     check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 4); r }, |a| a.grade(4));
                     check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 5); r }, |a| a.grade(5));
+                    check_unary::<$ta>(
+                        |a| cga! { let a: $ca = a; let r: Multivector = grade(a, 0, 2, 4); r },
+                        |a| a.grade(0) + a.grade(2) + a.grade(4),
+                    );
+                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = grade(a, 3, 1); r }, |a| a.grade(1) + a.grade(3));
                 }
 
                 #[test]
