@@ -1,5 +1,5 @@
 //! The named types: the one definition of every type's blade layout. `cga-core`'s structs
-//! have exactly these fields (a test compares them through [`crate::layouts`] and the oracle
+//! have exactly these fields (a test compares them through [`crate::__layouts`] and the oracle
 //! tests prove each field means the same blade on both sides).
 
 use crate::algebra::Multivector;
