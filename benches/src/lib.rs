@@ -7,6 +7,7 @@
 //! - [`conventional`]: the IKAN way — law of cosines, the elbow circle's frame, the shoulder
 //!   as a rotation matrix, then matrix → quaternion.
 //! - [`glam_by_hand`]: the same geometry as careful vector algebra with glam.
+//! - [`natural`]: the paper's listing in `cga!` as the paper writes it, without hints.
 //! - [`clifford_types`]: the `ik` block's algorithm on the `clifford` crate's generated CGA
 //!   types (Gaigen 2's role in the paper).
 //! - [`dense_ga`]: the same on `clifford`'s run-time 32-blade multivector.
@@ -16,6 +17,7 @@ pub mod clifford_types;
 pub mod conventional;
 pub mod dense_ga;
 pub mod glam_by_hand;
+pub mod natural;
 pub mod peers;
 pub mod timing;
 

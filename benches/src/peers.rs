@@ -7,6 +7,7 @@
 //! | `cga` | `ik::Arm::solve`: this project's `cga!` expansion plus input checks |
 //! | `cga_batch` | `Arm::solve_many` / `DArm::solve_many`: the same expansion on SIMD lanes |
 //! | `cga_par_N` | `Arm::solve_many_par` in a rayon pool of N threads (`all`: every core), on many targets |
+//! | `cga_natural` | the paper's listing in `cga!` as the paper writes it, no hints (f64 only: in f32 it returns NaN for some targets) | a user of `cga!` who does not tune |
 //! | `conventional` | the IKAN way (law of cosines, circle frame, matrix → quaternion): what an animation system ships |
 //! | `glam_by_hand` | the same geometry as careful vector algebra with glam |
 //! | `clifford_types` | the paper's algorithm on the `clifford` crate's generated CGA types: Gaigen 2's role |
@@ -16,10 +17,10 @@ use glam::{DQuat, DVec3, Quat, Vec3};
 use ik::{Arm, ArmPose, DArm, DArmPose};
 
 use crate::timing::{per_target, Visitor};
-use crate::{clifford_types, conventional, dense_ga, glam_by_hand};
+use crate::{clifford_types, conventional, dense_ga, glam_by_hand, natural};
 
 macro_rules! peers {
-    ($each:ident, $t:ident, $Vec3:ident, $Quat:ident, $Arm:ident, $Pose:ident, $precision:ident) => {
+    ($each:ident, $t:ident, $Vec3:ident, $Quat:ident, $Arm:ident, $Pose:ident, $precision:ident $(, natural: $natural:ty)?) => {
         /// Hands every implementation in this precision to `visitor`, for the arm `l1`, `l2`
         /// (give them through `black_box`: as constants, the baselines inlined into a timing
         /// loop would fold `L1²`, `L1·L2`, … at compile time, which `Arm`, built at run time
@@ -34,6 +35,12 @@ macro_rules! peers {
             visitor.visit("cga_batch", |t: &[$Vec3], s: &[$t], p: &mut [$Pose]| {
                 arm.solve_many(t, s, p).expect("reachable targets")
             });
+            $(
+                // In f32 the paper's listing returns NaN for some targets (square roots of
+                // radicands rounded below 0, issue 10): f64 only.
+                let _: $natural = ();
+                visitor.visit("cga_natural", per_target(|t: $Vec3, s| pose(natural::solve(l1, l2, t.to_array(), s))));
+            )?
             visitor.visit(
                 "conventional",
                 per_target(|t, s| {
@@ -59,7 +66,7 @@ macro_rules! peers {
 }
 
 peers!(each_f32, f32, Vec3, Quat, Arm, ArmPose, single);
-peers!(each_f64, f64, DVec3, DQuat, DArm, DArmPose, double);
+peers!(each_f64, f64, DVec3, DQuat, DArm, DArmPose, double, natural: ());
 
 /// The f32 batch on many targets: `solve_many` on one thread, then `solve_many_par` in rayon
 /// pools of 1 and 2 threads and of every core (`cga_par_1`, `cga_par_2`, `cga_par_all`).

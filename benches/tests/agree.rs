@@ -54,15 +54,18 @@ macro_rules! checker {
 checker!(CheckF64, f64, DVec3, DQuat, DArm, DArmPose, widen: |q| q, fk: 1e-9, angle: 1e-7);
 checker!(CheckF32, f32, Vec3, Quat, Arm, ArmPose, widen: |q| q.as_dquat(), fk: 1e-5, angle: 1e-3);
 
-/// The names every precision's list must hold (the README's table).
-const EXPECTED: [&str; 6] = ["cga", "cga_batch", "conventional", "glam_by_hand", "clifford_types", "dense_ga"];
+/// The names the f32 list must hold (the README's table).
+const EXPECTED_F32: [&str; 6] = ["cga", "cga_batch", "conventional", "glam_by_hand", "clifford_types", "dense_ga"];
+/// And f64's, with the paper's listing without hints (in f32 it returns NaN for some targets).
+const EXPECTED_F64: [&str; 7] =
+    ["cga", "cga_batch", "cga_natural", "conventional", "glam_by_hand", "clifford_types", "dense_ga"];
 
 #[test]
 fn every_implementation_solves_the_f64_inputs_like_ik() {
     let (targets, swivels) = inputs_f64();
     let mut check = CheckF64 { arm: DArm::new(L1, L2).unwrap(), targets, swivels, names: Vec::new() };
     peers::each_f64(L1, L2, &mut check);
-    assert_eq!(check.names, EXPECTED);
+    assert_eq!(check.names, EXPECTED_F64);
 }
 
 #[test]
@@ -71,7 +74,7 @@ fn every_implementation_solves_the_f32_inputs_like_ik() {
     let (targets, swivels) = inputs_f32();
     let mut check = CheckF32 { arm: Arm::new(l1, l2).unwrap(), targets, swivels, names: Vec::new() };
     peers::each_f32(l1, l2, &mut check);
-    assert_eq!(check.names, EXPECTED);
+    assert_eq!(check.names, EXPECTED_F32);
 }
 
 #[test]

@@ -1,0 +1,128 @@
+//! The paper's section 3 listing, line by line in `cga!` as the paper writes it — no `cut`,
+//! `unit` or `select`, the `q3` slip fixed (`c4` → `c3`) and the elbow's `−qi` as `+qi` for
+//! this project's rotor convention — against the same lines on the
+//! dense reference `Multivector`, and its cost today: the baseline issue 10's optimiser is
+//! measured against (Maple's simplification: 82 mul / 42 add / 5 div / 7 sqrt; the hand-tuned
+//! `ik` block: 65 / 28 / 4 / 4).
+//!
+//! The results are typed `Multivector`: `let qs: Rotor` and `let p_e: Point` are still
+//! rejected, because the blades that vanish only through relations between earlier results
+//! (the elbow lies on the sphere it was cut from) are not seen as zero yet.
+
+use cga_core::{cga_fn, Multivector};
+
+cga_fn! {
+    /// The paper's listing: the shoulder and elbow rotors and the elbow point.
+    #[allow(clippy::too_many_arguments)]
+    fn paper_listing<T: Scalar>(pwx: T, pwy: T, pwz: T, l1: T, l2: T, sangle: T) -> (Multivector<T>, Multivector<T>, Multivector<T>) {
+        // Compute the elbow point p_e.
+        let pw = up(pwx, pwy, pwz);
+        let s1 = pw - 0.5 * l2 * l2 * einf;
+        let s2 = e0 - 0.5 * l1 * l1 * einf;
+        let c_e = s1 ^ s2;
+        let l_sw = dual(e0 ^ pw ^ einf);
+        let pe2 = up(0.0, 0.0, 1.0);
+        let pi_swivel_0 = dual(pe2 ^ pw ^ e0 ^ einf);
+        let norm_l_sw = sqrt(scalar(l_sw * reverse(l_sw)));
+        let q_swivel = cos(sangle / 2.0) + sin(sangle / 2.0) * (l_sw / norm_l_sw);
+        let pi_swivel = q_swivel * pi_swivel_0 * reverse(q_swivel);
+        let pp = grade(dual(c_e ^ pi_swivel), 2);
+        let einf_pp = einf << pp;
+        let norm_einf_pp = scalar(einf_pp * reverse(einf_pp));
+        let inv_einf_pp = einf_pp / norm_einf_pp;
+        let p_e = grade(-(-sqrt(scalar(pp << pp)) + pp) * inv_einf_pp, 1);
+        // Compute the quaternion qe at the elbow joint (qi = e3 ∧ e2). The paper multiplies by
+        // −qi for its rotor convention; with this project's (R v ~R, the glam quaternion of
+        // the README) it is +qi, as forward kinematics proves (benches/tests/agree.rs).
+        let l_se = dual(e0 ^ p_e ^ einf);
+        let l_ew = dual(p_e ^ pw ^ einf);
+        let c4 = -scalar(l_se << l_ew) / (l1 * l2);
+        let qe = sqrt((1.0 + c4) / 2.0) + sqrt((1.0 - c4) / 2.0) * e32;
+        // Rotate until the elbow position matches.
+        let p_ze = l1 * e3 + 0.5 * l1 * l1 * einf + e0;
+        let pi_m = p_ze - p_e;
+        let pi_e = dual(p_ze ^ p_e ^ e0 ^ einf);
+        let l_m = pi_e ^ pi_m;
+        let q12 = l_m / sqrt(scalar(l_m * reverse(l_m)));
+        // Compute the quaternion qs at the shoulder joint (qk = e2 ∧ e1).
+        let pi_yz2 = q12 * e1 * reverse(q12);
+        let sign = scalar(pw << pi_yz2);
+        let sign = sign / abs(sign);
+        let norm_pi_swivel = sqrt(scalar(pi_swivel * reverse(pi_swivel)));
+        let c3 = scalar(-(pi_yz2 << pi_swivel)) / norm_pi_swivel;
+        let q3 = sqrt((1.0 + c3) / 2.0) + sqrt((1.0 - c3) / 2.0) * sign * e21;
+        let qs: Multivector = q12 * q3;
+        let qe: Multivector = qe;
+        let p_e: Multivector = p_e;
+        (qs, qe, p_e)
+    }
+    /// Its cost.
+    const PAPER_LISTING;
+}
+
+/// The same lines on the dense reference.
+fn reference(pw: [f64; 3], l1: f64, l2: f64, sangle: f64) -> (Multivector<f64>, Multivector<f64>, Multivector<f64>) {
+    let blade = |name| Multivector::<f64>::blade(name).unwrap();
+    let (e0, einf, e1, e3, e32, e21) =
+        (blade("e0"), blade("einf"), blade("e1"), blade("e3"), blade("e32"), blade("e21"));
+    let s = Multivector::scalar;
+    let pw = Multivector::up(pw[0], pw[1], pw[2]);
+    let s1 = pw - einf.scale(0.5 * l2 * l2);
+    let s2 = e0 - einf.scale(0.5 * l1 * l1);
+    let c_e = s1 ^ s2;
+    let l_sw = (e0 ^ pw ^ einf).dual();
+    let pi_swivel_0 = (Multivector::up(0.0, 0.0, 1.0) ^ pw ^ e0 ^ einf).dual();
+    let norm_l_sw = (l_sw * l_sw.reverse()).scalar_part().sqrt();
+    let q_swivel = s((sangle / 2.0).cos()) + l_sw.scale((sangle / 2.0).sin() / norm_l_sw);
+    let pi_swivel = q_swivel * pi_swivel_0 * q_swivel.reverse();
+    let pp = (c_e ^ pi_swivel).dual().grade(2);
+    let einf_pp = einf << pp;
+    let inv_einf_pp = einf_pp.scale(1.0 / (einf_pp * einf_pp.reverse()).scalar_part());
+    let p_e = ((s(-(pp << pp).scalar_part().sqrt()) + pp) * inv_einf_pp).scale(-1.0).grade(1);
+    let l_se = (e0 ^ p_e ^ einf).dual();
+    let l_ew = (p_e ^ pw ^ einf).dual();
+    let c4 = -(l_se << l_ew).scalar_part() / (l1 * l2);
+    let qe = s(((1.0 + c4) / 2.0).sqrt()) + e32.scale(((1.0 - c4) / 2.0).sqrt());
+    let p_ze = e3.scale(l1) + einf.scale(0.5 * l1 * l1) + e0;
+    let pi_m = p_ze - p_e;
+    let pi_e = (p_ze ^ p_e ^ e0 ^ einf).dual();
+    let l_m = pi_e ^ pi_m;
+    let q12 = l_m.scale(1.0 / (l_m * l_m.reverse()).scalar_part().sqrt());
+    let pi_yz2 = q12 * e1 * q12.reverse();
+    let sign = (pw << pi_yz2).scalar_part().signum();
+    let norm_pi_swivel = (pi_swivel * pi_swivel.reverse()).scalar_part().sqrt();
+    let c3 = -(pi_yz2 << pi_swivel).scalar_part() / norm_pi_swivel;
+    let q3 = s(((1.0 + c3) / 2.0).sqrt()) + e21.scale(((1.0 - c3) / 2.0).sqrt() * sign);
+    (q12 * q3, qe, p_e)
+}
+
+#[test]
+fn the_listing_agrees_with_the_dense_reference() {
+    for (pw, sangle) in
+        [([1.1, 1.1, 1.1], 0.5), ([0.3, -1.2, 1.6], -2.0), ([-1.5, 0.4, -0.9], 3.0), ([0.7, 0.2, 2.2], 1.2)]
+    {
+        let (l1, l2) = (1.4, 1.3);
+        let (qs, qe, p_e) = paper_listing(pw[0], pw[1], pw[2], l1, l2, sangle);
+        let (rs, re, rp) = reference(pw, l1, l2, sangle);
+        for (ours, theirs, what) in [(qs, rs, "qs"), (qe, re, "qe"), (p_e, rp, "p_e")] {
+            for (a, b) in ours.coefficients.iter().zip(&theirs.coefficients) {
+                assert!((a - b).abs() <= 1e-12 * (1.0 + b.abs()), "{what} at {pw:?}: {ours:?} vs {theirs:?}");
+            }
+        }
+        // And the listing solves the arm: the elbow on both spheres.
+        let elbow = [p_e.coefficients[1], p_e.coefficients[2], p_e.coefficients[4]];
+        let to_wrist = ((elbow[0] - pw[0]).powi(2) + (elbow[1] - pw[1]).powi(2) + (elbow[2] - pw[2]).powi(2)).sqrt();
+        let from_shoulder = (elbow[0].powi(2) + elbow[1].powi(2) + elbow[2].powi(2)).sqrt();
+        assert!((from_shoulder - l1).abs() < 1e-12 && (to_wrist - l2).abs() < 1e-12, "{elbow:?}");
+    }
+}
+
+/// Today's cost of the listing as written: a bound that may only go down (issue 10's target is
+/// Maple's 82 mul / 42 add / 5 div / 7 sqrt, the goal the hand-tuned block's 65 / 28 / 4 / 4).
+#[test]
+fn the_listing_costs_no_more_than_today() {
+    let ops = PAPER_LISTING.operations;
+    println!("{ops}");
+    assert!(ops.multiplications <= 763 && ops.additions <= 609, "{ops}");
+    assert!(ops.divisions <= 7 && ops.square_roots <= 8, "{ops}");
+}
