@@ -1,7 +1,6 @@
 //! `cga_natural`: the paper's section 3 listing as the paper writes it (no `cut`, `unit` or
 //! `select`; the `q3` slip fixed, the elbow's sign for this project's rotor convention), the same block as `tests/tests/paper_listing.rs` — what a
-//! user gets from `cga!` without an expert's hints, until issue 10's optimiser. Its rotors
-//! come out as `Multivector`s (the typed lets `Rotor` and `Point` are still rejected).
+//! user gets from `cga!` without an expert's hints.
 
 use cga_core::{cga_fn, Multivector, Scalar};
 
@@ -45,9 +44,11 @@ cga_fn! {
         let norm_pi_swivel = sqrt(scalar(pi_swivel * reverse(pi_swivel)));
         let c3 = scalar(-(pi_yz2 << pi_swivel)) / norm_pi_swivel;
         let q3 = sqrt((1.0 + c3) / 2.0) + sqrt((1.0 - c3) / 2.0) * sign * e21;
-        let qs: Multivector = q12 * q3;
+        let qs_rotor: Rotor = q12 * q3;
+        let qs: Multivector = qs_rotor;
         let qe: Multivector = qe;
-        let p_e: Multivector = p_e;
+        let p_e_point: Point = p_e;
+        let p_e: Multivector = p_e_point;
         (qs, qe, p_e)
     }
     /// Its cost.

@@ -12,6 +12,7 @@ use crate::algebra::{Multivector, Product};
 use crate::blade::{self, Lookup, NullBlade};
 use crate::errors::Errors;
 use crate::functions::{self, Builtin, ScalarFunction};
+use crate::identity;
 use crate::infer;
 use crate::parse::{BinaryOp, Block, Expr, ExprKind};
 use crate::polynomial::{Atom, AtomId, Atoms, Polynomial, Rational};
@@ -20,6 +21,11 @@ use crate::types::{self, NamedType};
 /// Coefficients with more terms than this are cut into a named temporary before they enter
 /// a product, which keeps the symbolic work of any block bounded.
 pub const CUT_TERMS: usize = 48;
+
+/// A `let`'s coefficients (in the null basis) with more terms than this are named: the value
+/// is computed once and later products multiply the name, not the expanded sum (the first
+/// step of automatic naming; `cut(x)` names every coefficient).
+pub const LET_TERMS: usize = 2;
 
 /// A Rust value the block reads: a parameter of the generated function.
 pub struct Input {
@@ -92,8 +98,8 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
             continue;
         }
         let binding = match expander.evaluate_let(statement.ty.as_ref(), &statement.value) {
-            // Large coefficients are cut once, here, so every later use shares the temporaries.
-            Binding::Value { value, ty } => Binding::Value { value: expander.bounded(value), ty },
+            // Large coefficients are named once, here, so every later use shares the temporaries.
+            Binding::Value { value, ty } => Binding::Value { value: expander.bounded(value, LET_TERMS), ty },
             Binding::Poisoned => Binding::Poisoned,
         };
         expander.bindings.insert(name, binding);
@@ -217,6 +223,9 @@ impl Expander {
             }
             ExprKind::Call(name, arguments) => self.call(name, arguments, expr)?,
         };
+        // Coefficients that are 0 only through a named temporary's definition are dropped, so
+        // the checks and the code see the exact blade set through names too.
+        let value = value.map(|_, p| if identity::is_zero(p, &self.atoms) { Polynomial::zero() } else { p.clone() });
         if value.has_overflow() {
             self.errors.spanned(
                 &expr.tokens,
@@ -245,12 +254,19 @@ impl Expander {
         }
     }
 
-    /// Cuts coefficients too large to multiply symbolically into named temporaries.
-    fn bounded(&mut self, value: Multivector) -> Multivector {
-        if value.largest_coefficient() <= CUT_TERMS {
+    /// Cuts coefficients too large to multiply symbolically into named temporaries. The
+    /// coefficients are the null basis' (`e0`, `einf`, …), so a constant `e0` stays a constant
+    /// and a point or sphere keeps its type through a cut.
+    fn bounded(&mut self, value: Multivector, terms: usize) -> Multivector {
+        if value.largest_coefficient() <= terms {
             return value;
         }
-        value.map(|_, p| if p.len() > CUT_TERMS { self.cut(p) } else { p.clone() })
+        let null = blade::to_null_basis(&value);
+        if null.values().all(|p| p.len() <= terms) {
+            return value;
+        }
+        let cut: Vec<_> = null.into_iter().map(|(b, p)| (b, if p.len() > terms { self.cut(&p) } else { p })).collect();
+        blade::from_null_basis(cut)
     }
 
     /// `p` as `c · t` with `t` a named temporary for `p / c`. The scale is pulled out so that
@@ -270,7 +286,7 @@ impl Expander {
     }
 
     fn product(&mut self, left: Multivector, right: Multivector, kind: Product) -> Multivector {
-        let (left, right) = (self.bounded(left), self.bounded(right));
+        let (left, right) = (self.bounded(left, CUT_TERMS), self.bounded(right, CUT_TERMS));
         left.product(&right, kind, &self.atoms)
     }
 
@@ -576,9 +592,11 @@ impl Expander {
     }
 
     /// Every coefficient as a named temporary (see [`Self::named`]).
+    /// `cut(x)`: every coefficient in the null basis named (constants and single atoms stay),
+    /// so `cut(up(x, y, z))` is still a point with `e0 = 1`.
     fn named_coefficients(&mut self, x: &Multivector) -> Multivector {
-        let coefficients: Vec<(u8, Polynomial)> = x.terms().map(|(m, p)| (m, p.clone())).collect();
-        Multivector::from_terms(coefficients.into_iter().map(|(m, p)| (m, self.named(p))))
+        let coefficients: Vec<_> = blade::to_null_basis(x).into_iter().collect();
+        blade::from_null_basis(coefficients.into_iter().map(|(b, p)| (b, self.named(p))).collect::<Vec<_>>())
     }
 
     /// A polynomial as a named temporary, unless it already is a single atom or constant.

@@ -4,6 +4,7 @@
 
 use crate::algebra::Multivector;
 use crate::blade::{self, NullBlade};
+use crate::identity;
 use crate::polynomial::{Atoms, Polynomial, Rational};
 use crate::types::{field_blade, NamedType, Storage, NAMED_TYPES};
 
@@ -81,7 +82,8 @@ pub fn check_fits(ty: &NamedType, value: &Multivector, atoms: &Atoms) -> Result<
     };
     for (blade, expected) in fixed {
         let found = coefficient(blade);
-        if found != Polynomial::constant(expected) {
+        // Compared through the named temporaries' definitions (`identity`), not by spelling.
+        if !identity::is_zero(&found.sub(&Polynomial::constant(expected)), atoms) {
             let found = match found.as_constant() {
                 Some(c) => format!("{} = {:?}", blade.name(), c),
                 None => format!("an {} coefficient that is not a constant", blade.name()),
@@ -99,7 +101,7 @@ pub fn check_fits(ty: &NamedType, value: &Multivector, atoms: &Atoms) -> Result<
     if let Storage::Point = ty.storage {
         let x = |e: u8| coefficient(NullBlade { euclidean: e, ..NullBlade::SCALAR });
         let square = [1, 2, 4].iter().fold(Polynomial::zero(), |acc, &e| acc.add(&x(e).mul(&x(e), atoms)));
-        if coefficient(NullBlade::INFINITY) != square.scale(Rational::new(1, 2)) {
+        if !identity::is_zero(&coefficient(NullBlade::INFINITY).sub(&square.scale(Rational::new(1, 2))), atoms) {
             return Err(format!(
                 "expected {}, found a value whose einf coefficient is not ½|x|²: it is not a null point \
                  (a sphere of non-zero radius is a Sphere)",

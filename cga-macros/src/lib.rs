@@ -25,6 +25,7 @@ mod emit;
 mod errors;
 mod expand;
 mod functions;
+mod identity;
 mod infer;
 mod optimise;
 mod parse;

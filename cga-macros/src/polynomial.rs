@@ -54,6 +54,11 @@ impl Rational {
         Rational { num: n, den: 1 }
     }
 
+    /// `(numerator, denominator)`, or `None` for an overflowed value.
+    pub fn parts(self) -> Option<(i128, i128)> {
+        (self.den != 0).then_some((self.num, self.den))
+    }
+
     pub fn is_zero(self) -> bool {
         self.num == 0 && self.den != 0
     }
@@ -458,6 +463,16 @@ impl Atoms {
             self.products.push((other, id, value));
         }
         id
+    }
+
+    /// The id of `atom` if it has been interned.
+    pub fn find(&self, atom: &Atom) -> Option<AtomId> {
+        self.index.get(atom).copied()
+    }
+
+    /// `atom²`'s value where a fact gives one.
+    pub fn square_fact(&self, id: AtomId) -> Option<&Polynomial> {
+        self.square.get(id as usize).and_then(Option::as_ref)
     }
 
     /// Whether `id` has a square fact.

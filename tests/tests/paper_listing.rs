@@ -5,9 +5,9 @@
 //! measured against (Maple's simplification: 82 mul / 42 add / 5 div / 7 sqrt; the hand-tuned
 //! `ik` block: 65 / 28 / 4 / 4).
 //!
-//! The results are typed `Multivector`: `let qs: Rotor` and `let p_e: Point` are still
-//! rejected, because the blades that vanish only through relations between earlier results
-//! (the elbow lies on the sphere it was cut from) are not seen as zero yet.
+//! `let qs: Rotor` and `let p_e: Point` type: the blades that vanish only through relations
+//! between earlier results (the elbow lies on the sphere it was cut from) are found to be 0 by
+//! identity testing through the named values (`cga-macros/src/identity.rs`).
 
 use cga_core::{cga_fn, Multivector};
 
@@ -51,9 +51,11 @@ cga_fn! {
         let norm_pi_swivel = sqrt(scalar(pi_swivel * reverse(pi_swivel)));
         let c3 = scalar(-(pi_yz2 << pi_swivel)) / norm_pi_swivel;
         let q3 = sqrt((1.0 + c3) / 2.0) + sqrt((1.0 - c3) / 2.0) * sign * e21;
-        let qs: Multivector = q12 * q3;
+        let qs_rotor: Rotor = q12 * q3;
+        let qs: Multivector = qs_rotor;
         let qe: Multivector = qe;
-        let p_e: Multivector = p_e;
+        let p_e_point: Point = p_e;
+        let p_e: Multivector = p_e_point;
         (qs, qe, p_e)
     }
     /// Its cost.
@@ -117,12 +119,13 @@ fn the_listing_agrees_with_the_dense_reference() {
     }
 }
 
-/// Today's cost of the listing as written: a bound that may only go down (issue 10's target is
+/// Today's cost of the listing as written (763 mul / 609 add before `let`s were named
+/// automatically): a bound that may only go down (issue 10's target is
 /// Maple's 82 mul / 42 add / 5 div / 7 sqrt, the goal the hand-tuned block's 65 / 28 / 4 / 4).
 #[test]
 fn the_listing_costs_no_more_than_today() {
     let ops = PAPER_LISTING.operations;
     println!("{ops}");
-    assert!(ops.multiplications <= 763 && ops.additions <= 609, "{ops}");
+    assert!(ops.multiplications <= 187 && ops.additions <= 75, "{ops}");
     assert!(ops.divisions <= 7 && ops.square_roots <= 8, "{ops}");
 }

@@ -1,0 +1,278 @@
+//! Identity testing by evaluation (Schwartz–Zippel): whether a coefficient is zero once the
+//! named temporaries (`Atom::Cut`) stand for their definitions again.
+//!
+//! Naming a value (a `cut`, or a `let`'s automatic naming) keeps the expansion small but hides
+//! identities between the name and what it names: with `p = up(x, y, z)` named, `p << p` is
+//! `x² + y² + z² − 2t` for the temporary `t = ½(x² + y² + z²)`, exactly 0 only through `t`'s
+//! definition. Expanding the definitions back is what the names avoid, so the test evaluates
+//! instead: each Rust input gets a pseudo-random value in the field of the prime
+//! `q = 2⁶¹ − 1`, each temporary its definition's value, a square root (`sqrt`, or an input
+//! declared of a given length by `unit`) a root of its radicand's value in the field, of a
+//! random sign (points where the radicand is not a square are skipped), a sine and cosine a
+//! point of the unit circle (a whole angle's from its half, where both occur), and every
+//! other atom (`abs`, `signum`, `max`, `select`, …) a value of its own, free. A coefficient
+//! that vanishes at [`POINTS`] such points — [`ROOTED_POINTS`] where a root's sign was chosen
+//! — is taken as 0.
+//!
+//! Soundness: the free atoms make this conservative — a polynomial that is 0 in them as free
+//! variables is 0 for whatever values they take. The roots and angles satisfy the facts the
+//! expansion uses (`√a · √a = a`, `z² = r² − x² − y²`, `sin² + cos² = 1`, the half-angle
+//! rules) and nothing more, so what is found is an identity of those facts; a root's sign is
+//! random per point, so a coefficient that vanishes for one sign only is caught.
+//! A non-zero coefficient of total degree `D` (as a rational function: its numerator's) is
+//! taken for 0 with probability at most `(D / q)^POINTS` (Schwartz–Zippel, independent
+//! points): for `D < 2²⁰`, below `2⁻¹²⁰`, far under the 2⁻⁶⁰ per decision the design asks. The
+//! points come from a fixed seed, so builds are reproducible; they are chosen independently
+//! of any block. A coefficient whose evaluation divides by 0 (or overflowed exact arithmetic)
+//! is reported as not known to be 0.
+
+use std::collections::HashMap;
+
+use crate::functions::ScalarFunction;
+use crate::polynomial::{Atom, AtomId, Atoms, Polynomial, Rational};
+
+/// The field's prime, 2⁶¹ − 1.
+const PRIME: u64 = (1 << 61) - 1;
+
+/// How many independent points a zero must hold at.
+pub const POINTS: usize = 3;
+
+fn reduce(x: u128) -> u64 {
+    // x mod 2⁶¹ − 1 without a division: fold the high bits onto the low ones.
+    let folded = (x & PRIME as u128) + (x >> 61);
+    let folded = (folded & PRIME as u128) + (folded >> 61);
+    let value = folded as u64;
+    if value >= PRIME {
+        value - PRIME
+    } else {
+        value
+    }
+}
+
+fn mul(a: u64, b: u64) -> u64 {
+    reduce(a as u128 * b as u128)
+}
+
+fn add(a: u64, b: u64) -> u64 {
+    let s = a + b;
+    if s >= PRIME {
+        s - PRIME
+    } else {
+        s
+    }
+}
+
+fn power(mut base: u64, mut exponent: u64) -> u64 {
+    let mut result = 1;
+    while exponent > 0 {
+        if exponent & 1 == 1 {
+            result = mul(result, base);
+        }
+        base = mul(base, base);
+        exponent >>= 1;
+    }
+    result
+}
+
+fn inverse(a: u64) -> Option<u64> {
+    (a != 0).then(|| power(a, PRIME - 2))
+}
+
+/// An integer of `i128` in the field.
+fn integer(n: i128) -> u64 {
+    let r = n.rem_euclid(PRIME as i128);
+    r as u64
+}
+
+/// A rational in the field (`None` for an overflowed one or a denominator divisible by q).
+fn rational(r: Rational) -> Option<u64> {
+    let (num, den) = r.parts()?;
+    Some(mul(integer(num), inverse(integer(den))?))
+}
+
+/// SplitMix64, for the points' free values.
+fn mix(seed: u64) -> u64 {
+    let mut z = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// Why a point gave no value.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Miss {
+    /// A division by 0 or an overflowed rational: the coefficient is not known to be 0.
+    Unknown,
+    /// A square root of a non-residue: this point is not on the facts' variety; try another.
+    Retry,
+}
+
+/// One evaluation point: the values of the atoms met so far.
+struct Point<'a> {
+    atoms: &'a Atoms,
+    seed: u64,
+    values: HashMap<AtomId, Result<u64, Miss>>,
+    angles: HashMap<Polynomial, Result<(u64, u64), Miss>>,
+    /// Whether a square root was taken (its sign is a choice the zero must not depend on).
+    rooted: bool,
+}
+
+impl Point<'_> {
+    fn free(&self, salt: u64) -> u64 {
+        mix(self.seed ^ mix(salt)) % PRIME
+    }
+
+    /// A square root of `a` in the field, of a pseudo-random sign (q ≡ 3 mod 4).
+    fn root(&mut self, a: u64, salt: u64) -> Result<u64, Miss> {
+        let r = power(a, (PRIME + 1) / 4);
+        if mul(r, r) != a {
+            return Err(Miss::Retry);
+        }
+        self.rooted = true;
+        Ok(if self.free(salt ^ 0xA5A5) & 1 == 0 { r } else { (PRIME - r) % PRIME })
+    }
+
+    /// `(sin p, cos p)` on the unit circle, the double angle's from its half where both are
+    /// atoms (the half-angle facts of `Atoms::intern`).
+    fn angle(&mut self, p: &Polynomial) -> Result<(u64, u64), Miss> {
+        if let Some(&value) = self.angles.get(p) {
+            return value;
+        }
+        let half = p.scale(Rational::new(1, 2));
+        let has_half = [ScalarFunction::Sin, ScalarFunction::Cos]
+            .iter()
+            .any(|&f| self.atoms.find(&Atom::call(f, half.clone())).is_some());
+        let value = if has_half {
+            self.angle(&half).map(|(s, c)| (mul(2, mul(s, c)), add(mul(c, c), PRIME - mul(s, s))))
+        } else {
+            let mut hasher = std::collections::hash_map::DefaultHasher::new();
+            std::hash::Hash::hash(p, &mut hasher);
+            let t = self.free(std::hash::Hasher::finish(&hasher));
+            let t2 = mul(t, t);
+            match inverse(add(1, t2)) {
+                Some(d) => Ok((mul(mul(2, t), d), mul(add(1, PRIME - t2), d))),
+                None => Err(Miss::Retry),
+            }
+        };
+        self.angles.insert(p.clone(), value);
+        value
+    }
+
+    fn atom(&mut self, id: AtomId) -> Result<u64, Miss> {
+        if let Some(&value) = self.values.get(&id) {
+            return value;
+        }
+        let definition = self.atoms.definition(id).clone();
+        let value = match &definition {
+            Atom::Cut(p) => self.polynomial(p),
+            Atom::Call(ScalarFunction::Sqrt, arguments) => {
+                let radicand = self.polynomial(&arguments[0]);
+                radicand.and_then(|a| self.root(a, id as u64))
+            }
+            Atom::Call(function @ (ScalarFunction::Sin | ScalarFunction::Cos), arguments) => {
+                self.angle(&arguments[0]).map(|(s, c)| if *function == ScalarFunction::Sin { s } else { c })
+            }
+            // An input declared of a given square (`unit`): a root of it.
+            Atom::Input { .. } if self.atoms.square_fact(id).is_some() => {
+                let square = self.atoms.square_fact(id).cloned().unwrap_or_default();
+                self.polynomial(&square).and_then(|a| self.root(a, id as u64))
+            }
+            // Other inputs, and functions the field cannot evaluate: free values.
+            Atom::Input { .. } | Atom::Call(..) => Ok(self.free(id as u64)),
+        };
+        self.values.insert(id, value);
+        value
+    }
+
+    fn polynomial(&mut self, p: &Polynomial) -> Result<u64, Miss> {
+        let mut sum = 0;
+        for (monomial, coefficient) in p.terms() {
+            let mut term = rational(coefficient).ok_or(Miss::Unknown)?;
+            for &(atom, exponent) in monomial {
+                let base = self.atom(atom)?;
+                let base = if exponent < 0 { inverse(base).ok_or(Miss::Unknown)? } else { base };
+                term = mul(term, power(base, exponent.unsigned_abs() as u64));
+            }
+            sum = add(sum, term);
+        }
+        Ok(sum)
+    }
+}
+
+/// Whether `p` mentions a named temporary (only then can it be 0 without being the zero
+/// polynomial).
+pub fn names_a_temporary(p: &Polynomial, atoms: &Atoms) -> bool {
+    p.terms().any(|(monomial, _)| monomial.iter().any(|&(atom, _)| matches!(atoms.definition(atom), Atom::Cut(_))))
+}
+
+/// Points needed where a square root's sign was chosen: a coefficient that is 0 for one sign
+/// only is caught unless every point chose it, 2⁻⁶⁴.
+const ROOTED_POINTS: usize = 64;
+
+/// At most this many points are tried (those off the variety are retried).
+const ATTEMPTS: u64 = 512;
+
+/// Whether `p` is 0 once every named temporary stands for its definition (by evaluation at
+/// [`POINTS`] points, or [`ROOTED_POINTS`] where square roots were taken; see the module
+/// documentation for what is proved and how surely).
+pub fn is_zero(p: &Polynomial, atoms: &Atoms) -> bool {
+    if p.is_zero() {
+        return true;
+    }
+    if !names_a_temporary(p, atoms) {
+        return false;
+    }
+    let (mut zeros, mut rooted) = (0, false);
+    for attempt in 0..ATTEMPTS {
+        let mut point = Point {
+            atoms,
+            seed: mix(0x5EED_0000 + attempt),
+            values: HashMap::new(),
+            angles: HashMap::new(),
+            rooted: false,
+        };
+        match point.polynomial(p) {
+            Ok(0) => zeros += 1,
+            Ok(_) | Err(Miss::Unknown) => return false,
+            Err(Miss::Retry) => continue,
+        }
+        rooted |= point.rooted;
+        if zeros >= if rooted { ROOTED_POINTS } else { POINTS } {
+            return true;
+        }
+    }
+    false
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::polynomial::Access;
+
+    #[test]
+    fn a_temporary_stands_for_its_definition() {
+        let mut atoms = Atoms::default();
+        let x = Polynomial::atom(atoms.intern(Atom::Input { param: 0, access: Access::Whole }));
+        let y = Polynomial::atom(atoms.intern(Atom::Input { param: 1, access: Access::Whole }));
+        let square = x.mul(&x, &atoms).add(&y.mul(&y, &atoms));
+        let t = Polynomial::atom(atoms.intern(Atom::Cut(square.clone())));
+        // t − (x² + y²) is 0; t − x² and t·t − square are not (the latter is t² − t).
+        assert!(is_zero(&t.sub(&square), &atoms));
+        assert!(!is_zero(&t.sub(&x.mul(&x, &atoms)), &atoms));
+        assert!(!is_zero(&t.mul(&t, &atoms).sub(&square), &atoms));
+        // Through a reciprocal: t · (1 / t) − 1.
+        let inverse_t = Polynomial::term(vec![(atoms.intern(Atom::Cut(square.clone())), -1)], Rational::ONE);
+        assert!(is_zero(&t.mul(&inverse_t, &atoms).sub(&Polynomial::constant(Rational::ONE)), &atoms));
+    }
+
+    #[test]
+    fn the_field_arithmetic_is_right() {
+        assert_eq!(mul(PRIME - 1, PRIME - 1), 1);
+        assert_eq!(add(PRIME - 1, 2), 1);
+        for a in [1, 2, 3, 12345, PRIME - 2] {
+            assert_eq!(mul(a, inverse(a).unwrap()), 1);
+        }
+        assert_eq!(rational(Rational::new(1, 2)).map(|h| mul(h, 2)), Some(1));
+        assert_eq!(integer(-1), PRIME - 1);
+    }
+}
