@@ -21,10 +21,12 @@
 //! random per point, so a coefficient that vanishes for one sign only is caught.
 //! A non-zero coefficient of total degree `D` (as a rational function: its numerator's) is
 //! taken for 0 with probability at most `(D / q)^POINTS` (Schwartz–Zippel, independent
-//! points): for `D < 2²⁰`, below `2⁻¹²⁰`, far under the 2⁻⁶⁰ per decision the design asks. The
-//! points come from a fixed seed, so builds are reproducible; they are chosen independently
-//! of any block. A coefficient whose evaluation divides by 0 (or overflowed exact arithmetic)
-//! is reported as not known to be 0.
+//! points): for `D < 2²⁰`, below `2⁻¹²⁰`; one that is 0 for one root's sign only, with
+//! probability `2^-ROOTED_POINTS` = 2⁻⁶⁴ — both under the 2⁻⁶⁰ per decision the design asks.
+//! The points come from a fixed seed, so builds are reproducible; they are chosen
+//! independently of any block. A coefficient whose evaluation divides by 0 (or overflowed
+//! exact arithmetic), or that meets too many points off the variety, is reported as not
+//! known to be 0.
 
 use std::collections::HashMap;
 

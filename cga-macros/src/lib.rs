@@ -12,7 +12,8 @@
 //!                       on the way: `infer`)      operations counted)
 //! ```
 //!
-//! Beside the stages: `errors` (every error of a block, collected with its span),
+//! Beside the stages: `errors` (every error of a block, collected with its span), `identity`
+//! (zero tests through named values, by evaluation in a prime field),
 //! `functions` (the one table of built-in functions), `infer` (blade sets and the typed-let
 //! checks `expand` calls), and the algebra beneath: `polynomial` (exact symbolic
 //! coefficients and their rewrite facts), `algebra` (the one product engine), `blade` (blade
