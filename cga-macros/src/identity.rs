@@ -19,6 +19,7 @@
 //! expansion uses (`√a · √a = a`, `z² = r² − x² − y²`, `sin² + cos² = 1`, the half-angle
 //! rules) and nothing more, so what is found is an identity of those facts; a root's sign is
 //! random per point, so a coefficient that vanishes for one sign only is caught.
+//!
 //! A non-zero coefficient of total degree `D` (as a rational function: its numerator's) is
 //! taken for 0 with probability at most `(D / q)^POINTS` (Schwartz–Zippel, independent
 //! points): for `D < 2²⁰`, below `2⁻¹²⁰`; one that is 0 for one root's sign only, with
