@@ -52,7 +52,7 @@ fn ik_parallel_f32(c: &mut Criterion) {
 
 fn config() -> Criterion {
     Criterion::default()
-        .warm_up_time(std::time::Duration::from_millis(500))
+        .warm_up_time(std::time::Duration::from_millis(1500))
         .measurement_time(std::time::Duration::from_secs(2))
         .sample_size(30)
 }

@@ -12,7 +12,8 @@ use std::path::Path;
 
 use benches::TARGETS;
 
-const IMPLEMENTATIONS: [&str; 6] = ["cga", "cga_batch", "glam_by_hand", "conventional", "clifford_types", "dense_ga"];
+const IMPLEMENTATIONS: [&str; 7] =
+    ["cga", "cga_batch", "cga_natural", "glam_by_hand", "conventional", "clifford_types", "dense_ga"];
 const PRECISIONS: [(&str, &str); 2] = [("ik_f32", "#2f6fb0"), ("ik_f64", "#e08a2c")];
 
 /// Nanoseconds per solve of one benchmark, or `None` if it has not been run.
