@@ -32,15 +32,21 @@ pub struct OperationCount {
 ///     let p = up(x, y, z);
 ///     p << p
 /// };
-/// // A conformal point is null: the whole block folds to the constant 0.
+/// // A conformal point is null: the whole block folds to the constant 0 — through the name
+/// // the macro gave p's einf coefficient ½(x² + y² + z²), which `choices` reports.
 /// assert_eq!(expansion.source, "T::from_f64(0.0)");
 /// assert_eq!(expansion.operations.multiplications, 0);
+/// assert_eq!(expansion.choices, "`p`: 1 coefficient of more than 2 terms (computed once, then multiplied as a number)");
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Expansion {
-    /// The body of the generated function: one `let` per line, then the value. `T` is the
-    /// scalar type; inputs keep their names.
+    /// The body of the generated function: one `let` per line (with why it is one: used
+    /// several times, a division or a call), then the value. `T` is the scalar type; inputs keep
+    /// their names.
     pub source: &'static str,
+    /// What the macro chose to name without being asked, and why: one line per `let` whose
+    /// coefficients it named (empty if none).
+    pub choices: &'static str,
     /// What the body costs.
     pub operations: OperationCount,
 }
@@ -65,6 +71,9 @@ impl fmt::Display for OperationCount {
 impl fmt::Display for Expansion {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "{}", self.source)?;
+        for choice in self.choices.lines() {
+            writeln!(f, "// named: {choice}")?;
+        }
         write!(f, "// {}", self.operations)
     }
 }

@@ -16,7 +16,10 @@ use crate::types::{NamedType, Storage};
 pub struct Emitted {
     /// The block's replacement: a generic function and its call.
     pub tokens: TokenStream,
-    /// The function body, one statement per line, for inspection.
+    /// What was named automatically, and why, one line each.
+    pub choices: String,
+    /// The function body, one statement per line (each `let` with why it is one), for
+    /// inspection.
     pub source: String,
     pub operations: OperationCount,
 }
@@ -39,6 +42,8 @@ pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
     // Inlined nodes without their parentheses, for output fields.
     let mut bare: HashMap<NodeId, TokenStream> = HashMap::new();
     let mut statements = Vec::new();
+    // Why each statement is a `let` (shown in the source, not generated).
+    let mut reasons = Vec::new();
     for &id in &reachable {
         let expression = match &nodes[id] {
             Node::Constant(c) => {
@@ -104,6 +109,11 @@ pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
         } else {
             let name = format_ident!("t{}", statements.len());
             statements.push(quote!(let #name = #expression;));
+            reasons.push(match nodes[id] {
+                Node::Call(..) => "a call".to_string(),
+                Node::Div(..) => "a division".to_string(),
+                _ => format!("used {} times", uses[id]),
+            });
             names.insert(id, quote!(#name));
         }
     }
@@ -137,7 +147,8 @@ pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
     });
     let arguments = params.iter().map(|input| &input.argument);
 
-    let mut source: Vec<String> = statements.iter().map(|s| pretty(s.clone())).collect();
+    let mut source: Vec<String> =
+        statements.iter().zip(&reasons).map(|(s, why)| format!("{} // {why}", pretty(s.clone()))).collect();
     source.push(pretty(value.clone()));
     let tokens = quote! {{
         #[inline(always)]
@@ -148,7 +159,7 @@ pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
         }
         cga_block(#(#arguments),*)
     }};
-    Emitted { tokens, source: source.join("\n"), operations }
+    Emitted { tokens, choices: expansion.choices.join("\n"), source: source.join("\n"), operations }
 }
 
 /// Renders generated tokens the way rustfmt would write a simple expression: `T::sqrt(t0)`,

@@ -49,6 +49,8 @@ pub struct Expansion {
     pub outputs: Vec<Output>,
     /// True for a tuple tail.
     pub tuple: bool,
+    /// What was named automatically, and why, one line each (for `cga_expansion!`).
+    pub choices: Vec<String>,
 }
 
 enum Binding {
@@ -67,6 +69,8 @@ struct Expander {
     input_index: HashMap<String, usize>,
     bindings: HashMap<String, Binding>,
     errors: Errors,
+    /// See [`Expansion::choices`].
+    choices: Vec<String>,
 }
 
 /// `up(x) = x + ½|x|² einf + e0`.
@@ -90,6 +94,7 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
         input_index: HashMap::new(),
         bindings: HashMap::new(),
         errors: Errors::default(),
+        choices: Vec::new(),
     };
     for statement in &block.statements {
         let name = statement.name.to_string();
@@ -99,7 +104,18 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
         }
         let binding = match expander.evaluate_let(statement.ty.as_ref(), &statement.value) {
             // Large coefficients are named once, here, so every later use shares the temporaries.
-            Binding::Value { value, ty } => Binding::Value { value: expander.bounded(value, LET_TERMS), ty },
+            Binding::Value { value, ty } => {
+                let before = expander.atoms.len();
+                let value = expander.bounded(value, LET_TERMS);
+                let named = expander.atoms.len() - before;
+                if named > 0 {
+                    let what = if named == 1 { "1 coefficient".to_string() } else { format!("{named} coefficients") };
+                    expander.choices.push(format!(
+                        "`{name}`: {what} of more than {LET_TERMS} terms (computed once, then multiplied as a number)"
+                    ));
+                }
+                Binding::Value { value, ty }
+            }
             Binding::Poisoned => Binding::Poisoned,
         };
         expander.bindings.insert(name, binding);
@@ -110,13 +126,13 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
             outputs.push(output);
         }
     }
-    let Expander { atoms, inputs, mut errors, .. } = expander;
+    let Expander { atoms, inputs, mut errors, choices, .. } = expander;
     if outputs.len() != block.tail.len() && errors.is_empty() {
         // A failed value always reports why; this only guards against a silent failure.
         errors.spanned(&block.tail_tokens, "the block's value could not be computed");
     }
     errors.into_result()?;
-    Ok(Expansion { atoms, inputs, outputs, tuple: block.tail.len() > 1 })
+    Ok(Expansion { atoms, inputs, outputs, tuple: block.tail.len() > 1, choices })
 }
 
 impl Expander {

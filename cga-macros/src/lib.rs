@@ -70,7 +70,7 @@ fn expand_cga(input: TokenStream) -> TokenStream {
 
 fn expand_cga_expansion(input: TokenStream) -> TokenStream {
     match guarded(input) {
-        Ok(emit::Emitted { source, operations, .. }) => {
+        Ok(emit::Emitted { source, choices, operations, .. }) => {
             let optimise::OperationCount {
                 additions,
                 multiplications,
@@ -84,6 +84,7 @@ fn expand_cga_expansion(input: TokenStream) -> TokenStream {
             quote! {
                 ::cga_core::Expansion {
                     source: #source,
+                    choices: #choices,
                     operations: ::cga_core::OperationCount {
                         additions: #additions,
                         multiplications: #multiplications,

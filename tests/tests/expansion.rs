@@ -104,7 +104,7 @@ fn a_rotor_sandwich_costs_the_whole_angle_not_products_of_half_angles() {
     assert!((turned.e1 - expected.x).abs() < 1e-15 && (turned.e2 - expected.y).abs() < 1e-15, "{turned:?}");
     // A whole angle's square stays a square: cos² a is not rewritten into cos 2a (a second call).
     let square = cga_expansion! { cos(a) * cos(a) };
-    assert_eq!(square.source, "let t0 = T::cos(a);\nt0 * t0");
+    assert_eq!(square.source, "let t0 = T::cos(a); // a call\nt0 * t0");
 }
 
 #[test]
