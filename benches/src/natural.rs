@@ -1,6 +1,7 @@
 //! `cga_natural`: the paper's section 3 listing as the paper writes it (no `cut`, `unit` or
-//! `select`; the `q3` slip fixed, the elbow's sign for this project's rotor convention), the same block as `tests/tests/paper_listing.rs` — what a
-//! user gets from `cga!` without an expert's hints.
+//! `select`; the `q3` slip fixed, the elbow's sign for this project's rotor convention) —
+//! what a user gets from `cga!` without an expert's hints. `tests/tests/paper_listing.rs`
+//! holds it to the dense reference and pins its cost.
 
 use cga_core::{cga_fn, Multivector, Scalar};
 

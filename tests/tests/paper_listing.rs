@@ -1,4 +1,5 @@
-//! The paper's section 3 listing, line by line in `cga!` as the paper writes it — no `cut`,
+//! The paper's section 3 listing (`benches::natural::paper_listing`, the `cga_natural`
+//! benchmark row), line by line in `cga!` as the paper writes it — no `cut`,
 //! `unit` or `select`, the `q3` slip fixed (`c4` → `c3`) and the elbow's `−qi` as `+qi` for
 //! this project's rotor convention — against the same lines on the
 //! dense reference `Multivector`, and its cost today: the baseline issue 10's optimiser is
@@ -9,58 +10,8 @@
 //! between earlier results (the elbow lies on the sphere it was cut from) are found to be 0 by
 //! identity testing through the named values (`cga-macros/src/identity.rs`).
 
-use cga_core::{cga_fn, Multivector};
-
-cga_fn! {
-    /// The paper's listing: the shoulder and elbow rotors and the elbow point.
-    #[allow(clippy::too_many_arguments)]
-    fn paper_listing<T: Scalar>(pwx: T, pwy: T, pwz: T, l1: T, l2: T, sangle: T) -> (Multivector<T>, Multivector<T>, Multivector<T>) {
-        // Compute the elbow point p_e.
-        let pw = up(pwx, pwy, pwz);
-        let s1 = pw - 0.5 * l2 * l2 * einf;
-        let s2 = e0 - 0.5 * l1 * l1 * einf;
-        let c_e = s1 ^ s2;
-        let l_sw = dual(e0 ^ pw ^ einf);
-        let pe2 = up(0.0, 0.0, 1.0);
-        let pi_swivel_0 = dual(pe2 ^ pw ^ e0 ^ einf);
-        let norm_l_sw = sqrt(scalar(l_sw * reverse(l_sw)));
-        let q_swivel = cos(sangle / 2.0) + sin(sangle / 2.0) * (l_sw / norm_l_sw);
-        let pi_swivel = q_swivel * pi_swivel_0 * reverse(q_swivel);
-        let pp = grade(dual(c_e ^ pi_swivel), 2);
-        let einf_pp = einf << pp;
-        let norm_einf_pp = scalar(einf_pp * reverse(einf_pp));
-        let inv_einf_pp = einf_pp / norm_einf_pp;
-        let p_e = grade(-(-sqrt(scalar(pp << pp)) + pp) * inv_einf_pp, 1);
-        // Compute the quaternion qe at the elbow joint (qi = e3 ∧ e2). The paper multiplies by
-        // −qi for its rotor convention; with this project's (R v ~R, the glam quaternion of
-        // the README) it is +qi, as forward kinematics proves (benches/tests/agree.rs).
-        let l_se = dual(e0 ^ p_e ^ einf);
-        let l_ew = dual(p_e ^ pw ^ einf);
-        let c4 = -scalar(l_se << l_ew) / (l1 * l2);
-        let qe = sqrt((1.0 + c4) / 2.0) + sqrt((1.0 - c4) / 2.0) * e32;
-        // Rotate until the elbow position matches.
-        let p_ze = l1 * e3 + 0.5 * l1 * l1 * einf + e0;
-        let pi_m = p_ze - p_e;
-        let pi_e = dual(p_ze ^ p_e ^ e0 ^ einf);
-        let l_m = pi_e ^ pi_m;
-        let q12 = l_m / sqrt(scalar(l_m * reverse(l_m)));
-        // Compute the quaternion qs at the shoulder joint (qk = e2 ∧ e1).
-        let pi_yz2 = q12 * e1 * reverse(q12);
-        let sign = scalar(pw << pi_yz2);
-        let sign = sign / abs(sign);
-        let norm_pi_swivel = sqrt(scalar(pi_swivel * reverse(pi_swivel)));
-        let c3 = scalar(-(pi_yz2 << pi_swivel)) / norm_pi_swivel;
-        let q3 = sqrt((1.0 + c3) / 2.0) + sqrt((1.0 - c3) / 2.0) * sign * e21;
-        let qs_rotor: Rotor = q12 * q3;
-        let qs: Multivector = qs_rotor;
-        let qe: Multivector = qe;
-        let p_e_point: Point = p_e;
-        let p_e: Multivector = p_e_point;
-        (qs, qe, p_e)
-    }
-    /// Its cost.
-    const PAPER_LISTING;
-}
+use benches::natural::{paper_listing, PAPER_LISTING};
+use cga_core::Multivector;
 
 /// The same lines on the dense reference.
 fn reference(pw: [f64; 3], l1: f64, l2: f64, sangle: f64) -> (Multivector<f64>, Multivector<f64>, Multivector<f64>) {
