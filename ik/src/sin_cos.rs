@@ -9,20 +9,30 @@
 //! to a few ulp of the angle's magnitude for `|angle| ≤ LIMIT`; the solver calls the standard
 //! library beyond it (a branch that real swivel angles never take).
 
+/// π/2 in three parts for f32, as `wide` (Agner Fog) splits it.
+pub(crate) const F32_REDUCTION: [f32; 3] = [0.785_156_25 * 2.0, 2.418_756_5e-4 * 2.0, 3.774_895e-8 * 2.0];
+
+/// The f32 sine's polynomial in x² (`sin x = x + x³ p(x²)`), `[c0, c1, c2]`.
+pub(crate) const F32_SINE: [f32; 3] = [-1.666_665_5e-1, 8.332_161e-3, -1.951_529_6e-4];
+
+/// The f32 cosine's (`cos x = 1 − x²/2 + x⁴ p(x²)`).
+pub(crate) const F32_COSINE: [f32; 3] = [4.166_664_6e-2, -1.388_731_6e-3, 2.443_315_7e-5];
+
 /// The f32 sine and cosine of `angle` for `|angle| ≤ F32_LIMIT`.
 #[inline(always)]
 pub(crate) fn sin_cos_f32(angle: f32) -> (f32, f32) {
     let magnitude = angle.abs();
     let y = (magnitude * (2.0 / core::f32::consts::PI)).round_ties_even();
     let quadrant = y as i32;
-    let x = magnitude - y * (0.785_156_25 * 2.0);
-    let x = x - y * (2.418_756_5e-4 * 2.0);
-    let x = x - y * (3.774_895e-8 * 2.0);
+    let [p1, p2, p3] = F32_REDUCTION;
+    let x = magnitude - y * p1;
+    let x = x - y * p2;
+    let x = x - y * p3;
     let x2 = x * x;
     // c0 + c1 x2 + c2 x2², as wide's polynomial_2.
-    let polynomial = |c0: f32, c1: f32, c2: f32| (x2 * x2) * c2 + (x2 * c1 + c0);
-    let sine = polynomial(-1.666_665_5e-1, 8.332_161e-3, -1.951_529_6e-4) * (x * x2) + x;
-    let cosine = polynomial(4.166_664_6e-2, -1.388_731_6e-3, 2.443_315_7e-5) * (x2 * x2) + (1.0 - 0.5 * x2);
+    let polynomial = |[c0, c1, c2]: [f32; 3]| (x2 * x2) * c2 + (x2 * c1 + c0);
+    let sine = polynomial(F32_SINE) * (x * x2) + x;
+    let cosine = polynomial(F32_COSINE) * (x2 * x2) + (1.0 - 0.5 * x2);
     let (sine, cosine) = if quadrant & 1 == 1 { (cosine, sine) } else { (sine, cosine) };
     // The signs follow the quadrant (and the angle's).
     let sine_sign = ((quadrant as u32) << 30) ^ angle.to_bits();

@@ -456,10 +456,6 @@ macro_rules! arm_solver {
             fn unit(&self) -> UnitArm<$t> {
                 self.unit
             }
-            #[inline(always)]
-            fn prescaled(&self) -> bool {
-                self.unit.prescale != 1.0
-            }
             fn padding(&self) -> $Vec3 {
                 let (min, max) = self.reach();
                 $Vec3::X * (0.5 * (min + max))

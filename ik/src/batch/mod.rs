@@ -62,8 +62,6 @@ pub(crate) trait BatchArm {
     fn check(&self, pw: Self::Vec3, swivel: Self::Scalar) -> Result<(), IkError>;
     /// The lengths in units of `L1 + L2`, and how targets are scaled to them.
     fn unit(&self) -> UnitArm<Self::Scalar>;
-    /// Whether targets are prescaled (an arm so short that `1 / (L1 + L2)` overflows).
-    fn prescaled(&self) -> bool;
     /// A reachable target, to pad the last chunk with.
     fn padding(&self) -> Self::Vec3;
     /// The pose of a reachable target, as `solve` computes it.
@@ -306,7 +304,7 @@ fn solve_chunk<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[ScalarO
     // An arm so short that it is prescaled, a wrist at the shoulder, a target on the Z axis
     // or a swivel beyond the lanes' sine (rare): the chunk is solved lane by lane by `solve`
     // itself, so the lanes need no selects for them.
-    if arm.prescaled()
+    if unit.prescale.into() != 1.0
         || d.any_less(L::Arm::ZERO_WRIST)
         || x.abs().max(y.abs()).any_at_most(L::Arm::AXIS)
         || (-swivel.abs()).any_less(-L::Arm::SIN_COS_LIMIT)

@@ -6,6 +6,7 @@ use glam::{Quat, Vec3};
 
 use super::avx_lanes;
 use crate::batch::Lanes;
+use crate::sin_cos::{F32_COSINE, F32_REDUCTION, F32_SINE};
 use crate::{Arm, ArmPose};
 
 avx_lanes!(
@@ -140,18 +141,15 @@ fn sin_cos(angle: __m256) -> (__m256, __m256) {
         // As wide's round_int: quadrants from 2³¹ on saturate to i32::MAX.
         let saturated = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GE_OQ>(y, splat(2_147_483_648.0)));
         let quadrant = _mm256_xor_si256(_mm256_cvtps_epi32(y), saturated);
-        let x = sub(magnitude, mul(y, splat(0.785_156_25 * 2.0)));
-        let x = sub(x, mul(y, splat(2.418_756_5e-4 * 2.0)));
-        let x = sub(x, mul(y, splat(3.774_895e-8 * 2.0)));
+        let [p1, p2, p3] = F32_REDUCTION;
+        let x = sub(magnitude, mul(y, splat(p1)));
+        let x = sub(x, mul(y, splat(p2)));
+        let x = sub(x, mul(y, splat(p3)));
         let x2 = mul(x, x);
         // c0 + c1 x2 + c2 x2², as wide's polynomial_2.
-        let polynomial =
-            |c0: f32, c1: f32, c2: f32| add(mul(mul(x2, x2), splat(c2)), add(mul(x2, splat(c1)), splat(c0)));
-        let sine = add(mul(polynomial(-1.666_665_5e-1, 8.332_161e-3, -1.951_529_6e-4), mul(x, x2)), x);
-        let cosine = add(
-            mul(polynomial(4.166_664_6e-2, -1.388_731_6e-3, 2.443_315_7e-5), mul(x2, x2)),
-            sub(splat(1.0), mul(splat(0.5), x2)),
-        );
+        let polynomial = |[c0, c1, c2]: [f32; 3]| add(mul(mul(x2, x2), splat(c2)), add(mul(x2, splat(c1)), splat(c0)));
+        let sine = add(mul(polynomial(F32_SINE), mul(x, x2)), x);
+        let cosine = add(mul(polynomial(F32_COSINE), mul(x2, x2)), sub(splat(1.0), mul(splat(0.5), x2)));
         // Beyond 2²⁵ quadrants the reduction has no digits left: 0 and 1, as wide.
         let huge = _mm256_castsi256_ps(_mm256_cmpgt_epi32(quadrant, _mm256_set1_epi32(0x0200_0000)));
         let finite = _mm256_cmp_ps::<_CMP_LT_OQ>(magnitude, splat(f32::INFINITY));
