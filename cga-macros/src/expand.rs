@@ -105,9 +105,7 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
         let binding = match expander.evaluate_let(statement.ty.as_ref(), &statement.value) {
             // Large coefficients are named once, here, so every later use shares the temporaries.
             Binding::Value { value, ty } => {
-                let before = expander.atoms.len();
-                let value = expander.bounded(value, LET_TERMS);
-                let named = expander.atoms.len() - before;
+                let (value, named) = expander.bounded(value, LET_TERMS);
                 if named > 0 {
                     let what = if named == 1 { "1 coefficient".to_string() } else { format!("{named} coefficients") };
                     expander.choices.push(format!(
@@ -273,16 +271,19 @@ impl Expander {
     /// Cuts coefficients too large to multiply symbolically into named temporaries. The
     /// coefficients are the null basis' (`e0`, `einf`, …), so a constant `e0` stays a constant
     /// and a point or sphere keeps its type through a cut.
-    fn bounded(&mut self, value: Multivector, terms: usize) -> Multivector {
-        if value.largest_coefficient() <= terms {
-            return value;
+    /// Returns the value and how many coefficients were named.
+    fn bounded(&mut self, value: Multivector, terms: usize) -> (Multivector, usize) {
+        // A null-basis coefficient is the sum or difference of at most two orthonormal ones.
+        if 2 * value.largest_coefficient() <= terms {
+            return (value, 0);
         }
         let null = blade::to_null_basis(&value);
-        if null.values().all(|p| p.len() <= terms) {
-            return value;
+        let named = null.values().filter(|p| p.len() > terms).count();
+        if named == 0 {
+            return (value, 0);
         }
         let cut: Vec<_> = null.into_iter().map(|(b, p)| (b, if p.len() > terms { self.cut(&p) } else { p })).collect();
-        blade::from_null_basis(cut)
+        (blade::from_null_basis(cut), named)
     }
 
     /// `p` as `c · t` with `t` a named temporary for `p / c`. The scale is pulled out so that
@@ -302,7 +303,7 @@ impl Expander {
     }
 
     fn product(&mut self, left: Multivector, right: Multivector, kind: Product) -> Multivector {
-        let (left, right) = (self.bounded(left, CUT_TERMS), self.bounded(right, CUT_TERMS));
+        let (left, right) = (self.bounded(left, CUT_TERMS).0, self.bounded(right, CUT_TERMS).0);
         left.product(&right, kind, &self.atoms)
     }
 

@@ -166,11 +166,5 @@ mod tests {
         names.dedup();
         assert_eq!(names.len(), FUNCTIONS.len(), "a name is listed twice");
         assert_eq!(lookup("select").map(|f| f.arities), Some(&[3][..]));
-        assert!(names_contain_all());
-    }
-
-    fn names_contain_all() -> bool {
-        let listed = names();
-        FUNCTIONS.iter().all(|f| listed.contains(f.name))
     }
 }

@@ -465,11 +465,6 @@ impl Atoms {
         id
     }
 
-    /// How many atoms there are.
-    pub fn len(&self) -> usize {
-        self.definitions.len()
-    }
-
     /// The id of `atom` if it has been interned.
     pub fn find(&self, atom: &Atom) -> Option<AtomId> {
         self.index.get(atom).copied()
