@@ -20,7 +20,7 @@ use crate::timing::{per_target, Visitor};
 use crate::{clifford_types, conventional, dense_ga, glam_by_hand, natural};
 
 macro_rules! peers {
-    ($each:ident, $t:ident, $Vec3:ident, $Quat:ident, $Arm:ident, $Pose:ident, $precision:ident $(, natural: $natural:ty)?) => {
+    ($each:ident, $t:ident, $Vec3:ident, $Quat:ident, $Arm:ident, $Pose:ident, $precision:ident, natural: $natural:literal) => {
         /// Hands every implementation in this precision to `visitor`, for the arm `l1`, `l2`
         /// (give them through `black_box`: as constants, the baselines inlined into a timing
         /// loop would fold `L1²`, `L1·L2`, … at compile time, which `Arm`, built at run time
@@ -35,12 +35,11 @@ macro_rules! peers {
             visitor.visit("cga_batch", |t: &[$Vec3], s: &[$t], p: &mut [$Pose]| {
                 arm.solve_many(t, s, p).expect("reachable targets")
             });
-            $(
-                // In f32 the paper's listing returns NaN for some targets (square roots of
-                // radicands rounded below 0, issue 10): f64 only.
-                let _: $natural = ();
+            // In f32 the paper's listing returns NaN for some targets (square roots of radicands
+            // rounded below 0, issue 10): f64 only.
+            if $natural {
                 visitor.visit("cga_natural", per_target(|t: $Vec3, s| pose(natural::solve(l1, l2, t.to_array(), s))));
-            )?
+            }
             visitor.visit(
                 "conventional",
                 per_target(|t, s| {
@@ -65,8 +64,8 @@ macro_rules! peers {
     };
 }
 
-peers!(each_f32, f32, Vec3, Quat, Arm, ArmPose, single);
-peers!(each_f64, f64, DVec3, DQuat, DArm, DArmPose, double, natural: ());
+peers!(each_f32, f32, Vec3, Quat, Arm, ArmPose, single, natural: false);
+peers!(each_f64, f64, DVec3, DQuat, DArm, DArmPose, double, natural: true);
 
 /// The f32 batch on many targets: `solve_many` on one thread, then `solve_many_par` in rayon
 /// pools of 1 and 2 threads and of every core (`cga_par_1`, `cga_par_2`, `cga_par_all`).
