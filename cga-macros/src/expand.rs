@@ -105,7 +105,9 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
         let binding = match expander.evaluate_let(statement.ty.as_ref(), &statement.value) {
             // Large coefficients are named once, here, so every later use shares the temporaries.
             Binding::Value { value, ty } => {
+                let value = expander.value_numbered(&name, value);
                 let (value, named) = expander.bounded(value, LET_TERMS);
+                expander.learn_point_fact(&name, &value);
                 if named > 0 {
                     let what = if named == 1 { "1 coefficient".to_string() } else { format!("{named} coefficients") };
                     expander.choices.push(format!(
@@ -239,7 +241,16 @@ impl Expander {
         };
         // Coefficients that are 0 only through a named temporary's definition are dropped, so
         // the checks and the code see the exact blade set through names too.
-        let value = value.map(|_, p| if identity::is_zero(p, &self.atoms) { Polynomial::zero() } else { p.clone() });
+        // Named divisors cancel against the sums they divide first, so the zero test and the
+        // later products see the reduced coefficient.
+        let value = value.map(|_, p| {
+            let p = p.cancel_named_divisors(&self.atoms);
+            if identity::is_zero(&p, &self.atoms) {
+                Polynomial::zero()
+            } else {
+                p
+            }
+        });
         if value.has_overflow() {
             self.errors.spanned(
                 &expr.tokens,
@@ -284,6 +295,81 @@ impl Expander {
         }
         let cut: Vec<_> = null.into_iter().map(|(b, p)| (b, if p.len() > terms { self.cut(&p) } else { p })).collect();
         (blade::from_null_basis(cut), named)
+    }
+
+    /// Each coefficient (in the null basis) that equals a single term — a constant, an atom,
+    /// a square, a product of two — replaced by it (`identity::equal_monomial`): a point's
+    /// `einf` coefficient that is `½L1²` through the spheres it was cut from becomes `½L1²`.
+    fn value_numbered(&mut self, name: &str, value: Multivector) -> Multivector {
+        let null = blade::to_null_basis(&value);
+        if null.values().all(|p| p.len() < 2) {
+            return value;
+        }
+        let mut found = Vec::new();
+        let mut numbered = Vec::new();
+        for (blade, p) in null {
+            match identity::equal_monomial(&p, &self.atoms) {
+                Some(single) => {
+                    found.push(blade.name());
+                    numbered.push((blade, single));
+                }
+                None => numbered.push((blade, p)),
+            }
+        }
+        if !found.is_empty() {
+            self.choices.push(format!(
+                "`{name}`: the {} coefficient(s) found equal to a single term of earlier values (value numbering)",
+                found.join(" ")
+            ));
+        }
+        blade::from_null_basis(numbered)
+    }
+
+    /// A named point's nullness as a fact: for `x e1 + y e2 + z e3 + E einf + e0` with named
+    /// coordinates, `z² = 2E − x² − y²` from then on (the design's `px² = L1² − py² − pz²`),
+    /// when the point is null (proved by `identity::is_zero`) and no fact defines `z` yet.
+    fn learn_point_fact(&mut self, name: &str, value: &Multivector) {
+        let null = blade::to_null_basis(value);
+        if null.get(&NullBlade::ORIGIN) != Some(&Polynomial::constant(Rational::ONE)) {
+            return;
+        }
+        let mut coordinates = Vec::new();
+        for (&blade, p) in &null {
+            match blade {
+                NullBlade::ORIGIN | NullBlade::INFINITY => {}
+                b if b.grade() == 1 => coordinates.push((b, p.clone())),
+                _ => return,
+            }
+        }
+        let Some((z_blade, last)) = coordinates.last() else {
+            return;
+        };
+        let Some((monomial, scale)) = last.as_single_term() else {
+            return;
+        };
+        let &[(z, 1)] = monomial.as_slice() else {
+            return;
+        };
+        let square = |p: &Polynomial| p.mul(p, &self.atoms);
+        let sum_of_squares = coordinates.iter().fold(Polynomial::zero(), |sum, (_, x)| sum.add(&square(x)));
+        let two_weight = null.get(&NullBlade::INFINITY).cloned().unwrap_or_default().scale(Rational::integer(2));
+        // z² = (2E − x² − y²) / scale², if that does not mention z or a later fact.
+        let rest = two_weight.sub(&sum_of_squares).add(&square(last));
+        if self.atoms.has_square_fact(z)
+            || !matches!(self.atoms.definition(z), Atom::Cut(_))
+            || rest.atoms_in().any(|a| a == z || (a > z && self.atoms.has_square_fact(a)))
+            || !identity::is_zero(&sum_of_squares.sub(&two_weight), &self.atoms)
+        {
+            return;
+        }
+        let Some(inverse) = scale.mul(scale).recip() else {
+            return;
+        };
+        self.atoms.assume_square(z, rest.scale(inverse));
+        self.choices.push(format!(
+            "`{name}`: a null point, so the square of its {} coordinate is 2·einf − the others' squares from now on",
+            z_blade.name()
+        ));
     }
 
     /// `p` as `c · t` with `t` a named temporary for `p / c`. The scale is pulled out so that
@@ -677,6 +763,9 @@ impl Expander {
                 return Some(Polynomial::constant(root));
             }
         }
+        // A sum is named first, so `√t · √t = t` and `1/√t² = 1/t` are monomials and `1/t`
+        // cancels against the sum it divides (`Polynomial::cancel_named_divisors`).
+        let s = if s.len() > 1 { self.cut(&s) } else { s };
         Some(Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Sqrt, s))))
     }
 
@@ -690,6 +779,8 @@ impl Expander {
         if s.neg().is_nonnegative(&self.atoms) {
             return s.neg();
         }
+        // Named for the same reason as a square root's radicand: |t|⁻² = t⁻² is a monomial.
+        let s = if s.len() > 1 { self.cut(&s) } else { s };
         Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Abs, s)))
     }
 }

@@ -247,6 +247,90 @@ pub fn is_zero(p: &Polynomial, atoms: &Atoms) -> bool {
     false
 }
 
+/// The rational `n / d` with `|n|, d < 2³⁰` that `v` is, if there is one (rational
+/// reconstruction by the extended Euclidean algorithm: `rᵢ ≡ tᵢ · v` throughout).
+fn reconstruct(v: u64) -> Option<Rational> {
+    let bound = 1i128 << 30;
+    let (mut r0, mut r1) = (PRIME as i128, v as i128);
+    let (mut t0, mut t1) = (0i128, 1i128);
+    while r1 >= bound {
+        let q = r0 / r1;
+        (r0, r1) = (r1, r0 - q * r1);
+        (t0, t1) = (t1, t0 - q * t1);
+    }
+    (t1 != 0 && t1.abs() < bound).then(|| Rational::new(r1, t1))
+}
+
+/// How many points the candidates of [`equal_monomial`] are screened at before the one
+/// that matches is proved with [`is_zero`].
+const SCREENING_POINTS: usize = 3;
+
+/// A single term `c · m` equal to `p` (value numbering modulo the algebra: `|p_e|²` found
+/// to be `L1²`), where `m` is 1, an atom, its square or reciprocal, or a product of two
+/// atoms. Candidates are screened by their ratio to `p` at a few points (a rational the
+/// ratio reconstructs to) and the one found is proved by [`is_zero`]`(p − c·m)`, so the
+/// guarantee is that test's.
+pub fn equal_monomial(p: &Polynomial, atoms: &Atoms) -> Option<Polynomial> {
+    if p.len() < 2 || !names_a_temporary(p, atoms) {
+        return None;
+    }
+    let mut points = Vec::new();
+    for attempt in 0..ATTEMPTS {
+        if points.len() == SCREENING_POINTS {
+            break;
+        }
+        let mut point = Point {
+            atoms,
+            seed: mix(0x5EED_0000 + attempt),
+            values: HashMap::new(),
+            angles: HashMap::new(),
+            rooted: false,
+        };
+        match point.polynomial(p) {
+            Ok(value) => points.push((point, value)),
+            Err(Miss::Unknown) => return None,
+            Err(Miss::Retry) => continue,
+        }
+    }
+    if points.len() < SCREENING_POINTS {
+        return None;
+    }
+    let mut candidates: Vec<Vec<(AtomId, i32)>> = vec![Vec::new()];
+    let count = atoms.len() as AtomId;
+    for a in 0..count {
+        candidates.extend([vec![(a, 1)], vec![(a, 2)], vec![(a, -1)]]);
+    }
+    for a in 0..count {
+        for b in a + 1..count {
+            candidates.push(vec![(a, 1), (b, 1)]);
+        }
+    }
+    'candidates: for monomial in candidates {
+        let mut ratio = None;
+        for (point, value) in &mut points {
+            let Ok(m) = point.polynomial(&Polynomial::term(monomial.clone(), Rational::ONE)) else {
+                continue 'candidates;
+            };
+            let Some(inverse) = inverse(m) else {
+                continue 'candidates;
+            };
+            let r = mul(*value, inverse);
+            if ratio.is_some_and(|x| x != r) {
+                continue 'candidates;
+            }
+            ratio = Some(r);
+        }
+        let Some(c) = ratio.and_then(reconstruct) else {
+            continue;
+        };
+        let candidate = Polynomial::term(monomial, c);
+        if candidate.len() == 1 && is_zero(&p.sub(&candidate), atoms) {
+            return Some(candidate);
+        }
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -68,6 +68,9 @@ struct Graph {
     /// Every factored polynomial, by its sorted terms: the same sum is one node however
     /// (and from wherever) it is reached.
     factored_cache: HashMap<Vec<Term>, NodeId>,
+    /// `1/t` computed as `c · (1/s)²` where `s = √(c·t)` and `1/s` is needed anyway: a
+    /// product instead of a division (`x / |x|` and `x / |x|²` in one block).
+    reciprocal_by_root: HashMap<AtomId, (AtomId, Rational)>,
 }
 
 impl Graph {
@@ -159,8 +162,18 @@ impl Graph {
         if let Some(&id) = self.reciprocal_nodes.get(&atom) {
             return id;
         }
-        let one = self.constant(Rational::ONE);
-        let id = self.node(Node::Div(one, value));
+        let id = match self.reciprocal_by_root.get(&atom) {
+            Some(&(root, scale)) => {
+                let inverse_root = self.variable(atoms, (root, true));
+                let square = self.mul(inverse_root, inverse_root);
+                let scale = self.constant(scale);
+                self.mul(scale, square)
+            }
+            None => {
+                let one = self.constant(Rational::ONE);
+                self.node(Node::Div(one, value))
+            }
+        };
         self.reciprocal_nodes.insert(atom, id);
         id
     }
@@ -351,12 +364,34 @@ pub struct Optimised {
 
 /// Builds the graph of an expansion's outputs and counts its operations.
 pub fn optimise(expansion: &Expansion) -> Optimised {
-    let mut graph = Graph::default();
-    let outputs: Vec<Vec<NodeId>> = expansion
-        .outputs
-        .iter()
-        .map(|o| o.fields.iter().map(|p| graph.polynomial(&expansion.atoms, p)).collect())
+    let build = |reciprocal_by_root| {
+        let mut graph = Graph { reciprocal_by_root, ..Graph::default() };
+        let outputs: Vec<Vec<NodeId>> = expansion
+            .outputs
+            .iter()
+            .map(|o| o.fields.iter().map(|p| graph.polynomial(&expansion.atoms, p)).collect())
+            .collect();
+        (graph, outputs)
+    };
+    let (graph, outputs) = build(HashMap::new());
+    // Reciprocals of a radicand and of its root both in use: build again, the radicand's
+    // from the root's.
+    let atoms = &expansion.atoms;
+    let by_root: HashMap<AtomId, (AtomId, Rational)> = graph
+        .reciprocal_nodes
+        .keys()
+        .filter_map(|&root| match atoms.definition(root) {
+            Atom::Call(ScalarFunction::Sqrt, radicand) => match radicand[0].as_single_term() {
+                Some((monomial, scale)) => match monomial.as_slice() {
+                    [(t, 1)] if graph.reciprocal_nodes.contains_key(t) => Some((*t, (root, scale))),
+                    _ => None,
+                },
+                None => None,
+            },
+            _ => None,
+        })
         .collect();
+    let (graph, outputs) = if by_root.is_empty() { (graph, outputs) } else { build(by_root) };
 
     // Which nodes are reachable, and how often each is used.
     let mut uses = vec![0usize; graph.nodes.len()];

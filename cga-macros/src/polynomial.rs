@@ -381,6 +381,130 @@ impl Polynomial {
     }
 }
 
+/// The lexicographic monomial order on exponent vectors (the smallest atom id decides; an
+/// absent atom has exponent 0). It is total and compatible with products, as division needs.
+fn compare_monomials(a: &Monomial, b: &Monomial) -> std::cmp::Ordering {
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() || j < b.len() {
+        // The smaller atom of the two heads, with both exponents (0 where absent).
+        let (ea, eb) = match (a.get(i), b.get(j)) {
+            (Some(&(x, ex)), Some(&(y, ey))) if x == y => {
+                i += 1;
+                j += 1;
+                (ex, ey)
+            }
+            (Some(&(x, ex)), Some(&(y, _))) if x < y => {
+                i += 1;
+                (ex, 0)
+            }
+            (Some(&(_, ex)), None) => {
+                i += 1;
+                (ex, 0)
+            }
+            (_, Some(&(_, ey))) => {
+                j += 1;
+                (0, ey)
+            }
+            (None, None) => unreachable!("the loop condition"),
+        };
+        if ea != eb {
+            return ea.cmp(&eb);
+        }
+    }
+    std::cmp::Ordering::Equal
+}
+
+/// `m / d` when `d` divides `m` without changing the sign of any exponent of `d`'s atoms (so
+/// division by a polynomial in them works as in a polynomial ring, and ends).
+fn divide_monomial(m: &Monomial, d: &Monomial) -> Option<Monomial> {
+    for &(atom, e) in d {
+        let have = m.iter().find(|&&(a, _)| a == atom).map_or(0, |&(_, x)| x);
+        if (e > 0 && have < e) || (e < 0 && have > e) {
+            return None;
+        }
+    }
+    let inverse: Monomial = d.iter().map(|&(a, e)| (a, -e)).collect();
+    Some(multiply_monomials(m, &inverse))
+}
+
+impl Polynomial {
+    /// The largest monomial in [`compare_monomials`]' order and its coefficient.
+    fn leading_term(&self) -> Option<(&Monomial, Rational)> {
+        self.terms().max_by(|a, b| compare_monomials(a.0, b.0))
+    }
+
+    /// `(quotient, remainder)` with `self = quotient · divisor + remainder` (multivariate
+    /// division with one divisor; exact when the divisor divides `self`). `None` when it
+    /// takes more than `steps` steps (Laurent monomials need not end) or overflows.
+    pub fn divide_by(&self, divisor: &Polynomial, steps: usize) -> Option<(Polynomial, Polynomial)> {
+        let (lead, lead_coefficient) = divisor.leading_term()?;
+        let lead_inverse = lead_coefficient.recip()?;
+        let (mut work, mut quotient, mut remainder) = (self.clone(), Polynomial::zero(), Polynomial::zero());
+        for _ in 0..steps {
+            let Some((m, c)) = work.leading_term().map(|(m, c)| (m.clone(), c)) else {
+                return (!quotient.has_overflow() && !remainder.has_overflow()).then_some((quotient, remainder));
+            };
+            match divide_monomial(&m, lead) {
+                Some(q) => {
+                    let factor = c.mul(lead_inverse);
+                    for (dm, dc) in divisor.terms() {
+                        work.add_term(multiply_monomials(&q, dm), dc.mul(factor).neg());
+                    }
+                    quotient.add_term(q, factor);
+                }
+                None => {
+                    work.terms.remove(&m);
+                    remainder.add_term(m, c);
+                }
+            }
+        }
+        None
+    }
+
+    /// Cancels named divisors: where a temporary `t = Cut(P)` occurs as `t⁻ᵏ · Q` and `P`
+    /// divides `Q` (or leaves a remainder with fewer terms), `t⁻ᵏ · Q` becomes
+    /// `t¹⁻ᵏ · Q/P + t⁻ᵏ · R`. This is the reduction with the definitions Maple's
+    /// simplification used: `x / |x|²` times a sum that is `|x|²` in expanded form cancels.
+    pub fn cancel_named_divisors(&self, atoms: &Atoms) -> Polynomial {
+        let mut p = self.clone();
+        'search: loop {
+            let divisors: std::collections::BTreeSet<(AtomId, i32)> =
+                p.terms().flat_map(|(m, _)| m.iter().copied().filter(|&(_, e)| e < 0)).collect();
+            for (atom, exponent) in divisors {
+                let Some(Atom::Cut(definition)) = atoms.definitions.get(atom as usize) else {
+                    continue;
+                };
+                if definition.len() < 2 {
+                    continue;
+                }
+                // The terms with exactly t^exponent, as a polynomial free of t.
+                let (mut group, mut rest) = (Polynomial::zero(), Polynomial::zero());
+                for (m, c) in p.terms() {
+                    if m.contains(&(atom, exponent)) {
+                        group.add_term(m.iter().copied().filter(|&(a, _)| a != atom).collect(), c);
+                    } else {
+                        rest.add_term(m.clone(), c);
+                    }
+                }
+                let Some((quotient, remainder)) = group.divide_by(definition, 4 * group.len() + 16) else {
+                    continue;
+                };
+                if quotient.is_zero() || quotient.len() + remainder.len() >= group.len() {
+                    continue;
+                }
+                let times_power = |q: &Polynomial, e: i32| {
+                    let power = if e == 0 { Vec::new() } else { vec![(atom, e)] };
+                    q.mul(&Polynomial::term(power, Rational::ONE), atoms)
+                };
+                // Fewer terms each time, so this ends.
+                p = rest.add(&times_power(&quotient, exponent + 1)).add(&times_power(&remainder, exponent));
+                continue 'search;
+            }
+            return p;
+        }
+    }
+}
+
 fn multiply_monomials(a: &Monomial, b: &Monomial) -> Monomial {
     let mut out = Vec::with_capacity(a.len() + b.len());
     let (mut i, mut j) = (0, 0);
@@ -415,6 +539,11 @@ pub struct Atoms {
 }
 
 impl Atoms {
+    /// How many atoms there are (ids `0..len`).
+    pub fn len(&self) -> usize {
+        self.definitions.len()
+    }
+
     pub fn definition(&self, id: AtomId) -> &Atom {
         &self.definitions[id as usize]
     }
