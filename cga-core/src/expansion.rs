@@ -36,7 +36,7 @@ pub struct OperationCount {
 /// // the macro gave p's einf coefficient ½(x² + y² + z²), which `choices` reports.
 /// assert_eq!(expansion.source, "T::from_f64(0.0)");
 /// assert_eq!(expansion.operations.multiplications, 0);
-/// assert_eq!(expansion.choices, "`p`: 1 coefficient of more than 2 terms (computed once, then multiplied as a number)");
+/// assert_eq!(expansion.choices, "`p`: the sum in einf named (computed once, then multiplied as a number)");
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Expansion {

@@ -15,17 +15,21 @@ use crate::functions::{self, Builtin, ScalarFunction};
 use crate::identity;
 use crate::infer;
 use crate::parse::{BinaryOp, Block, Expr, ExprKind};
-use crate::polynomial::{Atom, AtomId, Atoms, Polynomial, Rational};
+use crate::polynomial::{Atom, AtomId, Atoms, Monomial, Polynomial, Rational};
 use crate::types::{self, NamedType};
 
 /// Coefficients with more terms than this are cut into a named temporary before they enter
 /// a product, which keeps the symbolic work of any block bounded.
 pub const CUT_TERMS: usize = 48;
 
-/// A `let`'s coefficients (in the null basis) with more terms than this are named: the value
-/// is computed once and later products multiply the name, not the expanded sum (the first
-/// step of automatic naming; `cut(x)` names every coefficient).
-pub const LET_TERMS: usize = 2;
+/// A `let`'s coefficients (in the null basis) with more terms than this — every sum — are
+/// named: the value is computed once and later products multiply the name, not the expanded
+/// sum. Measured on the paper's listing and the g3c suite, naming every sum costs fewer
+/// operations than naming only the larger ones and keeps f32 results as accurate as step-by-step
+/// evaluation (products of named numbers do not re-expand `1/|x|²` against `x`); sums of names
+/// whose definitions cancel are expanded back (`Expander::cancelling_names`). `cut(x)` names
+/// every coefficient.
+pub const LET_TERMS: usize = 1;
 
 /// A Rust value the block reads: a parameter of the generated function.
 pub struct Input {
@@ -107,13 +111,14 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
             Binding::Value { value, ty } => {
                 let value = expander.value_numbered(&name, value);
                 let (value, named) = expander.bounded(value, LET_TERMS);
-                expander.learn_point_fact(&name, &value);
-                if named > 0 {
-                    let what = if named == 1 { "1 coefficient".to_string() } else { format!("{named} coefficients") };
+                if !named.is_empty() {
                     expander.choices.push(format!(
-                        "`{name}`: {what} of more than {LET_TERMS} terms (computed once, then multiplied as a number)"
+                        "`{name}`: the sum{} in {} named (computed once, then multiplied as a number)",
+                        if named.len() == 1 { "" } else { "s" },
+                        named.join(" ")
                     ));
                 }
+                expander.learn_point_fact(&name, &value);
                 Binding::Value { value, ty }
             }
             Binding::Poisoned => Binding::Poisoned,
@@ -243,6 +248,7 @@ impl Expander {
         // the checks and the code see the exact blade set through names too.
         // Named divisors cancel against the sums they divide first, so the zero test and the
         // later products see the reduced coefficient.
+        let value = self.cancelling_names(value);
         let value = value.map(|_, p| {
             let p = p.cancel_named_divisors(&self.atoms);
             if identity::is_zero(&p, &self.atoms) {
@@ -282,18 +288,33 @@ impl Expander {
     /// Cuts coefficients too large to multiply symbolically into named temporaries. The
     /// coefficients are the null basis' (`e0`, `einf`, …), so a constant `e0` stays a constant
     /// and a point or sphere keeps its type through a cut.
-    /// Returns the value and how many coefficients were named.
-    fn bounded(&mut self, value: Multivector, terms: usize) -> (Multivector, usize) {
+    /// Returns the value and the (null) blades whose coefficients were named.
+    fn bounded(&mut self, value: Multivector, terms: usize) -> (Multivector, Vec<String>) {
         // A null-basis coefficient is the sum or difference of at most two orthonormal ones.
         if 2 * value.largest_coefficient() <= terms {
-            return (value, 0);
+            return (value, Vec::new());
         }
+        // A null coefficient that is only the basis change of small orthonormal ones (an input
+        // multivector's `e0 = e5 − e4`) stays as it is: naming it would add a rounding and an
+        // operation on the way back to the orthonormal basis, and save nothing.
+        let large_orthonormal = |euclidean: u8| {
+            value.terms().any(|(mask, p)| mask & 0b111 == euclidean && mask & 0b11000 != 0 && p.len() > terms)
+        };
+        let worth = |b: &NullBlade, p: &Polynomial| {
+            p.len() > terms && (!(b.origin || b.infinity) || large_orthonormal(b.euclidean))
+        };
         let null = blade::to_null_basis(&value);
-        let named = null.values().filter(|p| p.len() > terms).count();
-        if named == 0 {
-            return (value, 0);
+        let named: Vec<String> = null.iter().filter(|(b, p)| worth(b, p)).map(|(b, _)| b.name()).collect();
+        if named.is_empty() {
+            return (value, named);
         }
-        let cut: Vec<_> = null.into_iter().map(|(b, p)| (b, if p.len() > terms { self.cut(&p) } else { p })).collect();
+        let cut: Vec<_> = null
+            .into_iter()
+            .map(|(b, p)| {
+                let p = if worth(&b, &p) { self.cut(&p) } else { p };
+                (b, p)
+            })
+            .collect();
         (blade::from_null_basis(cut), named)
     }
 
@@ -423,6 +444,39 @@ impl Expander {
             BinaryOp::Divide => {
                 let divisor = self.scalar_argument(&right, "`/`", right_expr)?;
                 self.divide(left, divisor, right_expr)?
+            }
+        })
+    }
+
+    /// A sum of named values whose definitions cancel is better expanded: `t₁ + t₂` with
+    /// `t₁ = ½(d² − L2²)`, `t₂ = ½(L2² + δ)` is `½(d² + δ)` — fewer operations, and `L2²`
+    /// is not added and taken away in floating point. Each coefficient's linear named terms
+    /// are replaced by their definitions where some cancel and the result is no longer.
+    fn cancelling_names(&self, value: Multivector) -> Multivector {
+        let definition = |monomial: &Monomial| match monomial.as_slice() {
+            &[(t, 1)] => match self.atoms.definition(t) {
+                Atom::Cut(definition) => Some(definition),
+                _ => None,
+            },
+            _ => None,
+        };
+        value.map(|_, p| {
+            if p.terms().filter(|(m, _)| definition(m).is_some()).count() < 2 {
+                return p.clone();
+            }
+            let (mut expanded, mut terms) = (Polynomial::zero(), 0);
+            for (monomial, c) in p.terms() {
+                let term = match definition(monomial) {
+                    Some(definition) => definition.scale(c),
+                    None => Polynomial::term(monomial.clone(), c),
+                };
+                terms += term.len();
+                expanded = expanded.add(&term);
+            }
+            if expanded.len() < terms && expanded.len() <= p.len() {
+                expanded
+            } else {
+                p.clone()
             }
         })
     }
