@@ -190,7 +190,8 @@ fn every_expansion_is_accurate_in_f64() {
             algorithm.name, ops.multiplications, ops.additions, ops.divisions, ops.square_roots
         ));
     }
-    println!("{}", report.join("\n"));
+    let header = "| algorithm | mul | add | div | sqrt | f64 error | step by step f64 |\n|---|---|---|---|---|---|---|";
+    println!("\n{header}\n{}", report.join("\n"));
 }
 
 /// The suite's total cost today: a bound that may only go down (issue 10's target: 2 500
