@@ -118,7 +118,7 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
                         named.join(" ")
                     ));
                 }
-                expander.learn_point_fact(&name, &value);
+                expander.learn_null_fact(&name, &value);
                 Binding::Value { value, ty }
             }
             Binding::Poisoned => Binding::Poisoned,
@@ -319,7 +319,7 @@ impl Expander {
     }
 
     /// Each coefficient (in the null basis) that equals a single term — a constant, an atom,
-    /// a square, a product of two — replaced by it (`identity::equal_monomial`): a point's
+    /// a square, a product of two — replaced by it (`identity::simpler_equal`): a point's
     /// `einf` coefficient that is `½L1²` through the spheres it was cut from becomes `½L1²`.
     fn value_numbered(&mut self, name: &str, value: Multivector) -> Multivector {
         let null = blade::to_null_basis(&value);
@@ -329,7 +329,7 @@ impl Expander {
         let mut found = Vec::new();
         let mut numbered = Vec::new();
         for (blade, p) in null {
-            match identity::equal_monomial(&p, &self.atoms) {
+            match identity::simpler_equal(&p, &self.atoms) {
                 Some(single) => {
                     found.push(blade.name());
                     numbered.push((blade, single));
@@ -346,50 +346,50 @@ impl Expander {
         blade::from_null_basis(numbered)
     }
 
-    /// A named point's nullness as a fact: for `x e1 + y e2 + z e3 + E einf + e0` with named
-    /// coordinates, `z² = 2E − x² − y²` from then on (the design's `px² = L1² − py² − pz²`),
-    /// when the point is null (proved by `identity::is_zero`) and no fact defines `z` yet.
-    fn learn_point_fact(&mut self, name: &str, value: &Multivector) {
-        let null = blade::to_null_basis(value);
-        if null.get(&NullBlade::ORIGIN) != Some(&Polynomial::constant(Rational::ONE)) {
-            return;
-        }
-        let mut coordinates = Vec::new();
-        for (&blade, p) in &null {
-            match blade {
-                NullBlade::ORIGIN | NullBlade::INFINITY => {}
-                b if b.grade() == 1 => coordinates.push((b, p.clone())),
-                _ => return,
+    /// A named null vector's nullness as a fact: where a `let`'s value is null (proved by
+    /// `identity::is_zero`; a point, `x e1 + y e2 + z e3 + E einf + e0`) and one named
+    /// coefficient `z` occurs in its square only as `k·z²`, then `z² = −(the other terms) / k`
+    /// from then on: a point's `z² = 2E − x² − y²`, the design's `px² = L1² − py² − pz²`, found
+    /// without `unit`. Only where no fact defines `z` yet and the rewriting ends.
+    ///
+    /// The same fact from a known non-zero norm (a rotated vector keeps its length) was tried
+    /// and dropped: it saved 3 of the paper's listing's 122 multiplications, and made f32 NaN
+    /// poses more frequent (9 against 6 in 100 000) — a normalisation is most accurate with the
+    /// norm of the rounded vector it divides.
+    fn learn_null_fact(&mut self, name: &str, value: &Multivector) {
+        let named_norm = value.product(&value.reverse(), Product::Scalar, &self.atoms).coefficient(0);
+        // The latest named atom that the named norm holds only as one `k·z²` term.
+        let only_squared = |z: AtomId| {
+            let mut terms = named_norm.terms().filter(|(m, _)| m.iter().any(|&(a, _)| a == z));
+            match (terms.next(), terms.next()) {
+                (Some((m, k)), None) if m.as_slice() == [(z, 2)] => Some(k),
+                _ => None,
             }
-        }
-        let Some((z_blade, last)) = coordinates.last() else {
+        };
+        let candidates = named_norm
+            .atoms_in()
+            .filter(|&z| matches!(self.atoms.definition(z), Atom::Cut(_)) && !self.atoms.has_square_fact(z));
+        let Some((z, k)) = candidates.filter_map(|z| only_squared(z).map(|k| (z, k))).max_by_key(|&(z, _)| z) else {
             return;
         };
-        let Some((monomial, scale)) = last.as_single_term() else {
+        let square = Polynomial::term(vec![(z, 2)], k);
+        let Some(inverse) = k.recip() else {
             return;
         };
-        let &[(z, 1)] = monomial.as_slice() else {
-            return;
-        };
-        let square = |p: &Polynomial| p.mul(p, &self.atoms);
-        let sum_of_squares = coordinates.iter().fold(Polynomial::zero(), |sum, (_, x)| sum.add(&square(x)));
-        let two_weight = null.get(&NullBlade::INFINITY).cloned().unwrap_or_default().scale(Rational::integer(2));
-        // z² = (2E − x² − y²) / scale², if that does not mention z or a later fact.
-        let rest = two_weight.sub(&sum_of_squares).add(&square(last));
-        if self.atoms.has_square_fact(z)
-            || !matches!(self.atoms.definition(z), Atom::Cut(_))
-            || rest.atoms_in().any(|a| a == z || (a > z && self.atoms.has_square_fact(a)))
-            || !identity::is_zero(&sum_of_squares.sub(&two_weight), &self.atoms)
+        let rest = named_norm.sub(&square).scale(inverse).neg();
+        if rest.atoms_in().any(|a| a == z || (a > z && self.atoms.has_square_fact(a)))
+            || !identity::is_zero(&named_norm, &self.atoms)
         {
             return;
         }
-        let Some(inverse) = scale.mul(scale).recip() else {
-            return;
-        };
-        self.atoms.assume_square(z, rest.scale(inverse));
+        let blade = blade::to_null_basis(value)
+            .into_iter()
+            .find(|(_, p)| p.atoms_in().any(|a| a == z))
+            .map(|(b, _)| b.name())
+            .unwrap_or_default();
+        self.atoms.assume_square(z, rest);
         self.choices.push(format!(
-            "`{name}`: a null point, so the square of its {} coordinate is 2·einf − the others' squares from now on",
-            z_blade.name()
+            "`{name}`: a null vector, so the square of its {blade} coefficient is rewritten from the others' from now on"
         ));
     }
 

@@ -261,16 +261,16 @@ fn reconstruct(v: u64) -> Option<Rational> {
     (t1 != 0 && t1.abs() < bound).then(|| Rational::new(r1, t1))
 }
 
-/// How many points the candidates of [`equal_monomial`] are screened at before the one
+/// How many points the candidates of [`simpler_equal`] are screened at before the one
 /// that matches is proved with [`is_zero`].
 const SCREENING_POINTS: usize = 3;
 
-/// A single term `c · m` equal to `p` (value numbering modulo the algebra: `|p_e|²` found
-/// to be `L1²`), where `m` is 1, an atom, its square or reciprocal, or a product of two
-/// atoms. Candidates are screened by their ratio to `p` at a few points (a rational the
-/// ratio reconstructs to) and the one found is proved by [`is_zero`]`(p − c·m)`, so the
-/// guarantee is that test's.
-pub fn equal_monomial(p: &Polynomial, atoms: &Atoms) -> Option<Polynomial> {
+/// A single term equal to `p` (value numbering modulo the algebra): `c · m` with `m` 1, an
+/// atom, its square or reciprocal, or a product of two atoms (`|p_e|²` found to be `L1²`).
+/// Candidates are screened by their ratio to `p` at a few points (a rational the ratio
+/// reconstructs to) and the one found is proved by [`is_zero`]`(p − c·m)`, so the guarantee
+/// is that test's.
+pub fn simpler_equal(p: &Polynomial, atoms: &Atoms) -> Option<Polynomial> {
     if p.len() < 2 || !names_a_temporary(p, atoms) {
         return None;
     }
@@ -295,20 +295,21 @@ pub fn equal_monomial(p: &Polynomial, atoms: &Atoms) -> Option<Polynomial> {
     if points.len() < SCREENING_POINTS {
         return None;
     }
-    let mut candidates: Vec<Vec<(AtomId, i32)>> = vec![Vec::new()];
     let count = atoms.len() as AtomId;
+    let monomial = |m: Vec<(AtomId, i32)>| Polynomial::term(m, Rational::ONE);
+    let mut candidates = vec![Polynomial::constant(Rational::ONE)];
     for a in 0..count {
-        candidates.extend([vec![(a, 1)], vec![(a, 2)], vec![(a, -1)]]);
+        candidates.extend([monomial(vec![(a, 1)]), monomial(vec![(a, 2)]), monomial(vec![(a, -1)])]);
     }
     for a in 0..count {
         for b in a + 1..count {
-            candidates.push(vec![(a, 1), (b, 1)]);
+            candidates.push(monomial(vec![(a, 1), (b, 1)]));
         }
     }
-    'candidates: for monomial in candidates {
+    'candidates: for candidate in &candidates {
         let mut ratio = None;
         for (point, value) in &mut points {
-            let Ok(m) = point.polynomial(&Polynomial::term(monomial.clone(), Rational::ONE)) else {
+            let Ok(m) = point.polynomial(candidate) else {
                 continue 'candidates;
             };
             let Some(inverse) = inverse(m) else {
@@ -323,9 +324,9 @@ pub fn equal_monomial(p: &Polynomial, atoms: &Atoms) -> Option<Polynomial> {
         let Some(c) = ratio.and_then(reconstruct) else {
             continue;
         };
-        let candidate = Polynomial::term(monomial, c);
-        if candidate.len() == 1 && is_zero(&p.sub(&candidate), atoms) {
-            return Some(candidate);
+        let equal = candidate.scale(c);
+        if equal.len() < p.len() && is_zero(&p.sub(&equal), atoms) {
+            return Some(equal);
         }
     }
     None
