@@ -36,6 +36,11 @@ pub enum IkError {
     /// One segment is shorter than the arm's rounding error: below `MIN_RATIO` of `L1 + L2`
     /// (1e-4 for `Arm`, 1e-10 for `DArm`), where no elbow position can be computed.
     DegenerateArm,
+    /// A two-bone job's `mid_axis` is not unit length (to 1e-3).
+    InvalidAxis,
+    /// A two-bone job's bone has zero length, or a joint matrix is singular (its rotation
+    /// cannot be read).
+    DegenerateBone,
 }
 
 impl fmt::Display for IkError {
@@ -50,6 +55,10 @@ impl fmt::Display for IkError {
             IkError::InvalidRotation => write!(f, "the hand rotation is the zero quaternion"),
             IkError::DegenerateArm => {
                 write!(f, "one arm segment is too short relative to the other for the solver's precision")
+            }
+            IkError::InvalidAxis => write!(f, "the mid joint's hinge axis is not a unit vector"),
+            IkError::DegenerateBone => {
+                write!(f, "a bone of the chain has zero length, or a joint matrix is singular")
             }
         }
     }

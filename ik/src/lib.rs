@@ -41,8 +41,10 @@ mod error;
 mod kernel;
 mod sin_cos;
 mod solver;
+mod two_bone;
 
 pub use crate::kernel::EXPANSION;
 pub use batch::BatchError;
 pub use error::IkError;
 pub use solver::{solve, solve_f64, Arm, ArmPose, ArmPose7, DArm, DArmPose, DArmPose7};
+pub use two_bone::{DTwoBoneCorrection, DTwoBoneIk, TwoBoneCorrection, TwoBoneIk};

@@ -1,0 +1,249 @@
+//! Two-bone IK on skeleton joints, with the inputs and outputs of ozz-animation's
+//! `IKTwoBoneJob`: model-space joint matrices, a target, a pole vector, the mid joint's hinge
+//! axis, twist, soften and weight in; local-space corrections of the start and mid joints out.
+//! The geometry is the arm kernel's ([`crate::Arm::solve_clamped`]): the pole vector picks the
+//! swivel.
+
+use glam::{DMat3, DMat4, DQuat, DVec3, Mat3, Mat4, Quat, Vec3};
+
+use crate::batch::BatchError;
+use crate::{Arm, DArm, IkError};
+
+macro_rules! two_bone {
+    (
+        $Job:ident, $Correction:ident, $Arm:ident, $t:ident, $Vec3:ident, $Quat:ident, $Mat3:ident, $Mat4:ident,
+        tiny: $tiny:expr, parallel: $parallel:expr
+    ) => {
+        /// Distances below this fraction of the chain's length count as 0.
+        const TINY: $t = $tiny;
+        /// A direction whose component across the target line is below this fraction of its
+        /// length counts as along the line.
+        const PARALLEL: $t = $parallel;
+
+        /// A two-bone IK job on three joints of a skeleton (shoulder–elbow–wrist, hip–knee–ankle),
+        /// as ozz-animation's `IKTwoBoneJob` defines it, so that a user can switch.
+        ///
+        /// The three joints need not be direct parent and child; joints in between keep their
+        /// transforms. The start correction turns the whole chain about the start joint, the mid
+        /// correction bends the mid joint about `mid_axis`; the end reaches `target` when it is
+        /// within reach (else the chain points at it, as stretched or folded as it can be).
+        ///
+        /// ```
+        #[doc = concat!("use glam::{", stringify!($Mat4), " as M, ", stringify!($Quat), " as Q, ", stringify!($Vec3), " as V};")]
+        /// // A straight arm along +X: shoulder at the origin, elbow at 1, wrist at 2; the
+        /// // elbow hinges about its local +Z.
+        #[doc = concat!("let job = ik::", stringify!($Job), " {")]
+        ///     start: M::IDENTITY,
+        ///     mid: M::from_translation(V::X),
+        ///     end: M::from_translation(2.0 * V::X),
+        ///     target: V::new(1.0, 1.0, 0.0),
+        ///     pole: V::Y,
+        ///     mid_axis: V::Z,
+        ///     twist: 0.0,
+        ///     soften: 1.0,
+        ///     weight: 1.0,
+        /// };
+        /// let out = job.solve()?;
+        /// // The corrected chain: the start turned by `out.start`, the mid bent by `out.mid`.
+        /// let mid = out.start * V::X;
+        /// let end = mid + out.start * out.mid * V::X;
+        /// assert!(end.abs_diff_eq(job.target, 1e-5) && out.reached);
+        /// # Ok::<(), ik::IkError>(())
+        /// ```
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $Job {
+            /// Model-space transform of the start joint (shoulder, hip).
+            pub start: $Mat4,
+            /// Model-space transform of the mid joint (elbow, knee).
+            pub mid: $Mat4,
+            /// Model-space transform of the end joint (wrist, ankle).
+            pub end: $Mat4,
+            /// The position the end joint should reach, in model space.
+            pub target: $Vec3,
+            /// The model-space direction the mid joint bends towards (the chain's plane holds
+            /// the start→target line and this direction).
+            pub pole: $Vec3,
+            /// The mid joint's hinge axis in its local space, unit: a positive rotation about it
+            /// opens the angle between the two bones (ozz's convention).
+            pub mid_axis: $Vec3,
+            /// A rotation of the chain about the start→target direction, radians, right-handed.
+            pub twist: $t,
+            /// In [0, 1] (clamped): the fraction of the chain's length beyond which the reach
+            /// is softened, so the chain straightens gradually instead of snapping (1: off).
+            pub soften: $t,
+            /// In [0, 1] (clamped): blends from no correction (0) to the full solution (1).
+            pub weight: $t,
+        }
+
+        /// The result of a
+        #[doc = concat!("[`", stringify!($Job), "`]: local-space corrections, multiplied on the right of each")]
+        /// joint's local rotation (`local_start * start`, `local_mid * mid`), as ozz's.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $Correction {
+            /// The start joint's correction (unit, `w ≥ 0`).
+            pub start: $Quat,
+            /// The mid joint's correction, a rotation about `mid_axis` (unit, `w ≥ 0`).
+            pub mid: $Quat,
+            /// Whether the target is reached: within the softened reach, outside the fold
+            /// distance `|L1 − L2|`, and with weight 1.
+            pub reached: bool,
+        }
+
+        impl $Job {
+            /// Solves the job.
+            ///
+            /// Errors: a non-finite input ([`IkError::NonFinite`]), a `mid_axis` that is not
+            /// unit to 1e-3 ([`IkError::InvalidAxis`]), a bone of zero length or a joint matrix
+            /// whose rotation cannot be read ([`IkError::DegenerateBone`]). Otherwise it is never
+            /// NaN: a pole along start→target falls back to the chain's current plane, a target at
+            /// the start joint keeps the chain's current direction, and full extension and full
+            /// fold are the arm kernel's limits.
+            pub fn solve(&self) -> Result<$Correction, IkError> {
+                self.validate()?;
+                if self.weight <= 0.0 {
+                    return Ok($Correction { start: $Quat::IDENTITY, mid: $Quat::IDENTITY, reached: false });
+                }
+                let (_, start_rotation, s) = self.start.to_scale_rotation_translation();
+                let (_, mid_rotation, m) = self.mid.to_scale_rotation_translation();
+                let e = self.end.w_axis.truncate();
+                let (upper, lower) = (m - s, e - m);
+                let (l1, l2) = (upper.length(), lower.length());
+                let arm = $Arm::new(l1, l2).map_err(|e| if e == IkError::InvalidLength { IkError::DegenerateBone } else { e })?;
+                let scale = l1 + l2;
+
+                // The target, softened (ozz's curve), in start-relative model coordinates.
+                let mut to_target = self.target - s;
+                let distance = to_target.length();
+                let soft_reach = scale * self.soften.clamp(0.0, 1.0);
+                let rest = scale - soft_reach;
+                if distance > soft_reach && rest > 0.0 && distance > 0.0 {
+                    let alpha = (distance - soft_reach) / rest;
+                    let ratio = (3.0 / (alpha + 3.0)).powi(4);
+                    to_target *= (soft_reach + rest - rest * ratio) / distance;
+                }
+                let reached = distance <= soft_reach && distance > (l1 - l2).abs() && self.weight >= 1.0;
+
+                // The chain's current hinge (model space); a positive turn about it opens the
+                // angle between the bones.
+                let hinge = (mid_rotation * self.mid_axis).normalize();
+                // The target's direction: the current end's (or upper arm's) if it is at the start.
+                let tiny = TINY * scale;
+                let direction = [to_target, e - s, upper].into_iter().find(|v| v.length() > tiny).unwrap_or($Vec3::Z).normalize();
+                if to_target.length() <= tiny {
+                    to_target = direction * (l1 - l2).abs().max(tiny);
+                }
+                // The elbow's side: towards the pole, else the current elbow's side, else the
+                // side the hinge bends to.
+                let side = [self.pole, upper, hinge.cross(direction)]
+                    .into_iter()
+                    .map(|v| (v.reject_from_normalized(direction), v.length()))
+                    .find(|&(perpendicular, length)| perpendicular.length() > PARALLEL * length)
+                    .map_or_else(|| direction.any_orthonormal_vector(), |(perpendicular, _)| perpendicular);
+                let swivel = arm.swivel_of(side, to_target) + self.twist;
+                let pose = arm.solve_clamped(to_target, swivel)?;
+                let (elbow, wrist) = arm.forward(&pose);
+
+                // The mid correction: from the current opening angle to the solved one.
+                let opening = |a: $Vec3, b: $Vec3| hinge.dot(a.cross(b)).atan2(a.dot(b));
+                let current = opening(-upper, lower);
+                let solved = core::$t::consts::PI - 2.0 * pose.elbow.x.atan2(pose.elbow.w);
+                let bend = solved - current;
+                let mid = $Quat::from_axis_angle(self.mid_axis.normalize(), bend);
+                let lower_bent = $Quat::from_axis_angle(hinge, bend) * lower;
+
+                // The start correction: the rotation taking the bent chain onto the solved one,
+                // fixed by its end (or elbow, for a chain folded onto the start) and its hinge.
+                let solved_hinge = pose.shoulder * -$Vec3::X;
+                let (from, to) = if (upper + lower_bent).length() > tiny {
+                    (upper + lower_bent, wrist)
+                } else {
+                    (upper, elbow)
+                };
+                let frame = |primary: $Vec3, secondary: $Vec3| {
+                    let x = primary.normalize();
+                    let y = secondary.reject_from_normalized(x).try_normalize().unwrap_or_else(|| x.any_orthonormal_vector());
+                    $Mat3::from_cols(x, y, x.cross(y))
+                };
+                let turn = $Quat::from_mat3(&(frame(to, solved_hinge) * frame(from, hinge).transpose()));
+                let start = start_rotation.inverse() * turn * start_rotation;
+                let (start, mid) = (canonical(start), canonical(mid));
+                if self.weight >= 1.0 {
+                    return Ok($Correction { start, mid, reached });
+                }
+                let blend = |q: $Quat| canonical($Quat::IDENTITY.lerp(q, self.weight));
+                Ok($Correction { start: blend(start), mid: blend(mid), reached: false })
+            }
+
+            /// Solves every job of `jobs` into `corrections` (same length). On an error nothing is
+            /// written and the lowest index that fails is returned with its error.
+            ///
+            /// # Panics
+            ///
+            /// When the slices' lengths differ.
+            pub fn solve_many(jobs: &[$Job], corrections: &mut [$Correction]) -> Result<(), BatchError> {
+                assert_eq!(jobs.len(), corrections.len(), "as many corrections as jobs");
+                if let Some((index, error)) = jobs.iter().enumerate().find_map(|(i, job)| job.validate().err().map(|e| (i, e))) {
+                    return Err(BatchError { index, error });
+                }
+                for (index, (job, out)) in jobs.iter().zip(corrections.iter_mut()).enumerate() {
+                    *out = job.solve().map_err(|error| BatchError { index, error })?;
+                }
+                Ok(())
+            }
+
+            /// The input checks of [`Self::solve`].
+            fn validate(&self) -> Result<(), IkError> {
+                let finite = self.start.is_finite()
+                    && self.mid.is_finite()
+                    && self.end.is_finite()
+                    && self.target.is_finite()
+                    && self.pole.is_finite()
+                    && self.mid_axis.is_finite()
+                    && self.twist.is_finite()
+                    && self.soften.is_finite()
+                    && !self.weight.is_nan();
+                if !finite {
+                    return Err(IkError::NonFinite);
+                }
+                if (self.mid_axis.length() - 1.0).abs() > 1e-3 {
+                    return Err(IkError::InvalidAxis);
+                }
+                // A joint's rotation is read from its matrix: it must be invertible.
+                for matrix in [self.start, self.mid] {
+                    let determinant = matrix.determinant();
+                    if determinant == 0.0 || !determinant.is_finite() {
+                        return Err(IkError::DegenerateBone);
+                    }
+                }
+                let (s, m, e) = (self.start.w_axis.truncate(), self.mid.w_axis.truncate(), self.end.w_axis.truncate());
+                if (m - s).length() == 0.0 || (e - m).length() == 0.0 {
+                    return Err(IkError::DegenerateBone);
+                }
+                Ok(())
+            }
+        }
+
+        /// The same rotation with `w ≥ 0`, unit.
+        fn canonical(q: $Quat) -> $Quat {
+            let q = q.normalize();
+            if q.w < 0.0 {
+                -q
+            } else {
+                q
+            }
+        }
+    };
+}
+
+mod single {
+    use super::*;
+    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, f32, Vec3, Quat, Mat3, Mat4, tiny: 1e-6, parallel: 1e-4);
+}
+
+mod double {
+    use super::*;
+    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, f64, DVec3, DQuat, DMat3, DMat4, tiny: 1e-12, parallel: 1e-9);
+}
+
+pub use double::{DTwoBoneCorrection, DTwoBoneIk};
+pub use single::{TwoBoneCorrection, TwoBoneIk};

@@ -1,0 +1,266 @@
+//! `TwoBoneIk` on skeleton chains with arbitrary bind poses: the corrections, applied as ozz's
+//! are (on the right of each joint's local rotation), put the end joint on the target and the
+//! mid joint towards the pole; twist, weight and soften do what ozz documents; degenerate
+//! inputs give finite corrections, invalid ones typed errors.
+
+use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
+use ik::{DTwoBoneIk, IkError, TwoBoneCorrection, TwoBoneIk};
+use proptest::prelude::*;
+
+/// A three-joint chain: the start joint's model transform (its parent is the model), and the
+/// mid and end joints' local transforms. Bones point along each joint's local +Y and the mid
+/// joint hinges about its local +Z.
+#[derive(Clone, Copy, Debug)]
+struct Chain {
+    start_rotation: Quat,
+    start_position: Vec3,
+    l1: f32,
+    /// The mid joint's local rotation in the bind pose: a bend about its hinge.
+    mid_rotation: Quat,
+    l2: f32,
+}
+
+impl Chain {
+    fn new(start_rotation: Quat, start_position: Vec3, l1: f32, bend: f32, l2: f32) -> Chain {
+        Chain { start_rotation, start_position, l1, mid_rotation: Quat::from_rotation_z(bend), l2 }
+    }
+
+    /// The model matrices of the three joints after the corrections (identity: the bind pose).
+    fn model(&self, start_correction: Quat, mid_correction: Quat) -> (Mat4, Mat4, Mat4) {
+        let start = Mat4::from_rotation_translation(self.start_rotation * start_correction, self.start_position);
+        let mid = start * Mat4::from_rotation_translation(self.mid_rotation * mid_correction, Vec3::Y * self.l1);
+        let end = mid * Mat4::from_translation(Vec3::Y * self.l2);
+        (start, mid, end)
+    }
+
+    fn job(&self, target: Vec3, pole: Vec3) -> TwoBoneIk {
+        let (start, mid, end) = self.model(Quat::IDENTITY, Quat::IDENTITY);
+        // The bind pose bends by a positive turn about +Z, which closes the angle between the
+        // bones (+Y of each joint): the opening axis is −Z (`opening` checks it).
+        TwoBoneIk { start, mid, end, target, pole, mid_axis: -Vec3::Z, twist: 0.0, soften: 1.0, weight: 1.0 }
+    }
+
+    /// The joints' positions after the corrections.
+    fn positions(&self, out: &TwoBoneCorrection) -> (Vec3, Vec3, Vec3) {
+        let (start, mid, end) = self.model(out.start, out.mid);
+        (start.w_axis.truncate(), mid.w_axis.truncate(), end.w_axis.truncate())
+    }
+
+    /// The angle between the bones at the mid joint, signed about its hinge axis (−Z local).
+    fn opening(&self, start_correction: Quat, mid_correction: Quat) -> f32 {
+        let (start, mid, end) = self.model(start_correction, mid_correction);
+        let (s, m, e) = (start.w_axis.truncate(), mid.w_axis.truncate(), end.w_axis.truncate());
+        let hinge = mid.transform_vector3(-Vec3::Z).normalize();
+        let (a, b) = (s - m, e - m);
+        hinge.dot(a.cross(b)).atan2(a.dot(b))
+    }
+
+    fn reach(&self) -> (f32, f32) {
+        ((self.l1 - self.l2).abs(), self.l1 + self.l2)
+    }
+}
+
+fn unit_quaternion() -> impl Strategy<Value = Quat> {
+    (prop::array::uniform3(-1.0..1.0f32), -3.1..3.1f32).prop_filter_map("an axis", |(axis, angle)| {
+        let axis = Vec3::from(axis);
+        (axis.length() > 0.1).then(|| Quat::from_axis_angle(axis.normalize(), angle))
+    })
+}
+
+fn chain() -> impl Strategy<Value = Chain> {
+    (unit_quaternion(), prop::array::uniform3(-3.0..3.0f32), 0.3..2.0f32, 0.2..2.9f32, 0.3..2.0f32)
+        .prop_map(|(rotation, position, l1, bend, l2)| Chain::new(rotation, Vec3::from(position), l1, bend, l2))
+}
+
+/// A chain and a reachable target (a direction and a fraction of the reachable shell), and a
+/// pole not along the target.
+fn case() -> impl Strategy<Value = (Chain, Vec3, Vec3)> {
+    (chain(), prop::array::uniform3(-1.0..1.0f32), 0.02..0.98f32, prop::array::uniform3(-1.0..1.0f32)).prop_filter_map(
+        "a direction and a pole across it",
+        |(chain, direction, fraction, pole)| {
+            let (direction, pole) = (Vec3::from(direction), Vec3::from(pole));
+            let n = direction.try_normalize()?;
+            (pole.reject_from_normalized(n).length() > 0.2).then_some(())?;
+            let (min, max) = chain.reach();
+            let target = chain.start_position + n * (min + fraction * (max - min));
+            Some((chain, target, pole))
+        },
+    )
+}
+
+fn is_canonical(q: Quat) -> bool {
+    q.is_normalized() && q.w >= 0.0
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn the_end_reaches_the_target_and_the_mid_joint_points_at_the_pole((chain, target, pole) in case()) {
+        let out = chain.job(target, pole).solve().unwrap();
+        let (start, mid, end) = chain.positions(&out);
+        let scale = chain.l1 + chain.l2;
+        prop_assert!(end.distance(target) <= 2e-5 * scale, "{end} vs {target}: {out:?}");
+        prop_assert!(out.reached && is_canonical(out.start) && is_canonical(out.mid));
+        // The mid correction is a turn about the hinge, and the chain bends the way the hinge
+        // axis declares valid: a positive turn about it opens the angle, so the opening angle
+        // measured about it is in [0, π] (in the bind pose too: the fixture's axis is right).
+        prop_assert!(out.mid.xyz().cross(Vec3::Z).length() <= 1e-5, "{:?}", out.mid);
+        prop_assert!(chain.opening(Quat::IDENTITY, Quat::IDENTITY) > 0.0);
+        prop_assert!(chain.opening(out.start, out.mid) >= -1e-4, "bent backwards: {}", chain.opening(out.start, out.mid));
+        // The mid joint lies in the half-plane of the target line and the pole.
+        let n = (target - start).normalize();
+        let towards = pole.reject_from_normalized(n).normalize();
+        let elbow = mid - start;
+        prop_assert!(elbow.dot(n.cross(towards)).abs() <= 2e-4 * scale, "out of the pole's plane: {elbow}");
+        let offset = elbow.reject_from_normalized(n).length();
+        prop_assert!(elbow.dot(towards) >= -2e-4 * scale || offset < 1e-3 * scale, "away from the pole: {elbow}");
+    }
+
+    #[test]
+    fn twist_turns_the_chain_about_the_target_line((chain, target, pole) in case(), twist in -3.0..3.0f32) {
+        let job = chain.job(target, pole);
+        let (_, plain_mid, _) = chain.positions(&job.solve().unwrap());
+        let twisted = TwoBoneIk { twist, ..job }.solve().unwrap();
+        let (start, mid, end) = chain.positions(&twisted);
+        let scale = chain.l1 + chain.l2;
+        prop_assert!(end.distance(target) <= 2e-5 * scale);
+        let n = (target - start).normalize();
+        let expected = start + Quat::from_axis_angle(n, twist) * (plain_mid - start);
+        prop_assert!(mid.distance(expected) <= 1e-4 * scale, "{mid} vs {expected}");
+    }
+
+    #[test]
+    fn weight_blends_from_no_correction((chain, target, pole) in case(), weight in 0.0..1.0f32) {
+        let job = chain.job(target, pole);
+        let full = job.solve().unwrap();
+        let blended = TwoBoneIk { weight, ..job }.solve().unwrap();
+        prop_assert!(!blended.reached);
+        let expected = |q: Quat| {
+            let q = Quat::IDENTITY.lerp(q, weight).normalize();
+            if q.w < 0.0 { -q } else { q }
+        };
+        prop_assert!(blended.start.abs_diff_eq(expected(full.start), 1e-5) && blended.mid.abs_diff_eq(expected(full.mid), 1e-5));
+    }
+
+    #[test]
+    fn a_target_out_of_reach_is_pointed_at((chain, target, pole) in case(), beyond in 1.05..5.0f32) {
+        let (start, max) = (chain.start_position, chain.l1 + chain.l2);
+        let far = start + (target - start).normalize() * max * beyond;
+        let out = chain.job(far, pole).solve().unwrap();
+        let (_, _, end) = chain.positions(&out);
+        prop_assert!(!out.reached);
+        prop_assert!(end.distance(start + (far - start).normalize() * max) <= 1e-4 * max, "{end}");
+    }
+
+    #[test]
+    fn soften_falls_behind_on_the_target_line((chain, target, pole) in case(), soften in 0.3..0.95f32) {
+        let start = chain.start_position;
+        let n = (target - start).normalize();
+        let max = chain.l1 + chain.l2;
+        let near_full = start + n * (0.99 * max);
+        let out = TwoBoneIk { soften, ..chain.job(near_full, pole) }.solve().unwrap();
+        let (_, _, end) = chain.positions(&out);
+        let reached = (end - start).length();
+        // Behind the target, on its line, and beyond the soften distance.
+        prop_assert!(!out.reached && reached < 0.99 * max && reached > soften * max - 1e-4 * max);
+        prop_assert!((end - start).reject_from_normalized(n).length() <= 1e-4 * max);
+    }
+}
+
+fn bind_chain() -> Chain {
+    Chain::new(Quat::from_rotation_y(0.7) * Quat::from_rotation_x(-0.4), Vec3::new(0.5, 1.0, -0.2), 1.2, 0.8, 1.0)
+}
+
+#[test]
+fn degenerate_inputs_give_finite_corrections() {
+    let chain = bind_chain();
+    let start = chain.start_position;
+    let along = Vec3::new(0.3, 0.8, 0.5).normalize();
+    let (min, max) = chain.reach();
+    for (what, target, pole) in [
+        ("a pole along the target line", start + along * 1.5, along),
+        ("a pole against the target line", start + along * 1.5, -along * 3.0),
+        ("a zero pole", start + along * 1.5, Vec3::ZERO),
+        ("a target at the start joint", start, Vec3::X),
+        ("full extension", start + along * max, Vec3::X),
+        ("full fold", start + along * min, Vec3::X),
+        ("inside the fold distance", start + along * (0.5 * min), Vec3::X),
+    ] {
+        let out = chain.job(target, pole).solve().unwrap_or_else(|e| panic!("{what}: {e}"));
+        assert!(is_canonical(out.start) && is_canonical(out.mid), "{what}: {out:?}");
+        let (_, _, end) = chain.positions(&out);
+        let clamped = (target - start).length().clamp(min, max);
+        assert!(end.is_finite() && ((end - start).length() - clamped).abs() <= 1e-4 * max, "{what}: {end}");
+        if (target - start).length() > 1e-3 {
+            assert!((end - start).normalize().dot((target - start).normalize()) > 1.0 - 1e-5, "{what}: {end}");
+        }
+    }
+}
+
+#[test]
+fn invalid_jobs_are_typed_errors() {
+    let chain = bind_chain();
+    let job = chain.job(Vec3::new(1.0, 1.0, 1.0), Vec3::X);
+    assert_eq!(TwoBoneIk { mid_axis: Vec3::new(0.0, 0.0, 1.1), ..job }.solve(), Err(IkError::InvalidAxis));
+    assert_eq!(TwoBoneIk { mid_axis: Vec3::ZERO, ..job }.solve(), Err(IkError::InvalidAxis));
+    assert_eq!(TwoBoneIk { target: Vec3::NAN, ..job }.solve(), Err(IkError::NonFinite));
+    assert_eq!(TwoBoneIk { twist: f32::INFINITY, ..job }.solve(), Err(IkError::NonFinite));
+    assert_eq!(TwoBoneIk { weight: f32::NAN, ..job }.solve(), Err(IkError::NonFinite));
+    assert_eq!(TwoBoneIk { mid: job.start, ..job }.solve(), Err(IkError::DegenerateBone));
+    assert_eq!(TwoBoneIk { end: job.mid, ..job }.solve(), Err(IkError::DegenerateBone));
+    assert_eq!(TwoBoneIk { start: Mat4::ZERO, ..job }.solve(), Err(IkError::DegenerateBone));
+    // Weight 0 is no correction, whatever the target.
+    let none = TwoBoneIk { weight: 0.0, ..job }.solve().unwrap();
+    assert_eq!((none.start, none.mid, none.reached), (Quat::IDENTITY, Quat::IDENTITY, false));
+}
+
+#[test]
+fn solve_many_is_solve_per_job_and_reports_the_first_bad_one() {
+    let chain = bind_chain();
+    let jobs: Vec<TwoBoneIk> =
+        (0..20).map(|i| chain.job(Vec3::new(0.1 * i as f32, 1.0, 0.5), Vec3::new(1.0, 0.0, i as f32))).collect();
+    let mut out = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];
+    TwoBoneIk::solve_many(&jobs, &mut out).unwrap();
+    for (job, out) in jobs.iter().zip(&out) {
+        assert_eq!(job.solve().unwrap(), *out);
+    }
+    let mut bad = jobs.clone();
+    bad[7].target = Vec3::NAN;
+    bad[12].mid_axis = Vec3::ONE;
+    let mut untouched = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];
+    let error = TwoBoneIk::solve_many(&bad, &mut untouched).unwrap_err();
+    assert_eq!((error.index, error.error), (7, IkError::NonFinite));
+    assert!(untouched.iter().all(|c| c.start.is_nan()));
+}
+
+#[test]
+fn the_f64_twin_reaches_to_f64_precision() {
+    let (l1, l2, bend) = (1.2, 1.0, 0.8);
+    let rotation = DQuat::from_rotation_y(0.7) * DQuat::from_rotation_x(-0.4);
+    let position = DVec3::new(0.5, 1.0, -0.2);
+    let model = |correction_start: DQuat, correction_mid: DQuat| {
+        let start = DMat4::from_rotation_translation(rotation * correction_start, position);
+        let mid =
+            start * DMat4::from_rotation_translation(DQuat::from_rotation_z(bend) * correction_mid, DVec3::Y * l1);
+        let end = mid * DMat4::from_translation(DVec3::Y * l2);
+        (start, mid, end)
+    };
+    let (start, mid, end) = model(DQuat::IDENTITY, DQuat::IDENTITY);
+    for target in [DVec3::new(1.0, 1.5, 0.3), DVec3::new(-0.5, 0.2, 1.4), DVec3::new(0.6, 2.9, -0.1)] {
+        let job = DTwoBoneIk {
+            start,
+            mid,
+            end,
+            target,
+            pole: DVec3::X,
+            mid_axis: -DVec3::Z,
+            twist: 0.3,
+            soften: 1.0,
+            weight: 1.0,
+        };
+        let out = job.solve().unwrap();
+        let (_, _, moved) = model(out.start, out.mid);
+        assert!(moved.w_axis.truncate().distance(target) <= 1e-12, "{target}: {}", moved.w_axis);
+    }
+}
