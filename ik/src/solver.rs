@@ -390,6 +390,43 @@ macro_rules! arm_solver {
                 towards.dot(axis.cross(zero)).atan2(towards.dot(zero))
             }
 
+            /// Like [`Self::solve`], with the swivel that keeps the elbow where `previous` had it:
+            /// the elbow goes to the side of the new shoulder→wrist line where the previous elbow
+            /// was (for a previous arm nearly straight, the side its hinge bent towards), so a
+            /// moving target gives a continuous pose sequence — across the Z axis, where the
+            /// swivel's reference turns, and through full extension.
+            ///
+            /// One place stays discontinuous, as it must with the elbow's bend in [0, π]: a
+            /// target passing through the shoulder of an arm with `L1 = L2`. The elbow and wrist
+            /// move continuously there, but the arm's plane turns over, and with it the
+            /// shoulder's roll, by π.
+            ///
+            /// ```
+            #[doc = concat!("use glam::", stringify!($Vec3), " as V;")]
+            #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.4, 1.3)?;")]
+            /// let mut pose = arm.solve(V::new(1.0, 0.5, 1.0), 0.7)?;
+            /// for step in 1..=100 {
+            #[doc = concat!("    let target = V::new(1.0 - 0.02 * step as ", stringify!($t), ", 0.5, 1.0);")]
+            ///     let next = arm.solve_near(target, &pose)?;
+            ///     assert!(next.shoulder.dot(pose.shoulder).abs() > 0.999);
+            ///     pose = next;
+            /// }
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
+            pub fn solve_near(&self, pw: $Vec3, previous: &$Pose) -> Result<$Pose, IkError> {
+                let (elbow, _) = self.forward(previous);
+                let axis = pw.try_normalize().unwrap_or($Vec3::Z);
+                let offset = elbow.reject_from_normalized(axis);
+                // The previous hinge bent the forearm away from `axis × hinge`, so the elbow was
+                // on that side: the same half-plane as `offset` where `offset` is not ~0.
+                let side = if offset.length() > 1e-3 * self.l1 {
+                    offset
+                } else {
+                    axis.cross(previous.shoulder * $Vec3::X)
+                };
+                self.solve(pw, self.swivel_of(side, pw))
+            }
+
             /// The elbow and wrist positions of a pose (the definition of the conventions):
             /// `elbow = shoulder * (L1·Z)`, `wrist = elbow + (shoulder * elbow) * (L2·Z)`.
             ///
