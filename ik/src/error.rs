@@ -38,6 +38,12 @@ pub enum IkError {
     DegenerateArm,
     /// A two-bone job's `mid_axis` is not unit length (to 1e-3).
     InvalidAxis,
+    /// Joint limits out of their domain: an elbow range not within [0, π] or reversed, a cone
+    /// with a zero axis or a half angle outside [0, π], a twist range not within [−π, π].
+    InvalidLimits,
+    /// No swivel satisfies the joint limits for this target (the elbow's bend at its distance
+    /// is outside the elbow's range, or the shoulder limits exclude every swivel).
+    OutsideLimits,
     /// A two-bone job's bone has zero length, or a joint matrix is singular (its rotation
     /// cannot be read).
     DegenerateBone,
@@ -57,6 +63,8 @@ impl fmt::Display for IkError {
                 write!(f, "one arm segment is too short relative to the other for the solver's precision")
             }
             IkError::InvalidAxis => write!(f, "the mid joint's hinge axis is not a unit vector"),
+            IkError::InvalidLimits => write!(f, "the joint limits are outside their domain"),
+            IkError::OutsideLimits => write!(f, "no swivel angle satisfies the joint limits for this target"),
             IkError::DegenerateBone => {
                 write!(f, "a bone of the chain has zero length, or a joint matrix is singular")
             }

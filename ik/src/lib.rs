@@ -39,6 +39,7 @@
 mod batch;
 mod error;
 mod kernel;
+mod limits;
 mod sin_cos;
 mod solver;
 mod two_bone;
@@ -46,5 +47,6 @@ mod two_bone;
 pub use crate::kernel::EXPANSION;
 pub use batch::BatchError;
 pub use error::IkError;
+pub use limits::{Cone, DCone, DJointLimits, DLimitedPose, JointLimits, LimitedPose, SwivelRanges};
 pub use solver::{solve, solve_f64, Arm, ArmPose, ArmPose7, DArm, DArmPose, DArmPose7};
 pub use two_bone::{DTwoBoneCorrection, DTwoBoneIk, TwoBoneCorrection, TwoBoneIk};

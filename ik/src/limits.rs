@@ -1,0 +1,357 @@
+//! Joint limits and the swivel angles they allow, in closed form as IKAN computes them: the
+//! elbow's bend fixes the target distance, and each shoulder limit is a condition on the
+//! swivel of the form `a·cos ψ + b·sin ψ ≥ c` (the cone) or a half-angle direction bound (the
+//! twist), solved for its boundary angles.
+
+use core::f64::consts::PI;
+
+use glam::{DQuat, DVec3, Quat, Vec3};
+
+/// The f64 form of an f32 or f64 value, for the limits' arithmetic (done in f64 for both arms).
+trait Widen {
+    type Wide;
+    fn widen(self) -> Self::Wide;
+}
+
+impl Widen for Vec3 {
+    type Wide = DVec3;
+    fn widen(self) -> DVec3 {
+        self.as_dvec3()
+    }
+}
+
+impl Widen for DVec3 {
+    type Wide = DVec3;
+    fn widen(self) -> DVec3 {
+        self
+    }
+}
+
+impl Widen for Quat {
+    type Wide = DQuat;
+    fn widen(self) -> DQuat {
+        self.as_dquat()
+    }
+}
+
+impl Widen for DQuat {
+    type Wide = DQuat;
+    fn widen(self) -> DQuat {
+        self
+    }
+}
+
+use crate::{Arm, ArmPose, DArm, DArmPose, IkError};
+
+/// Disjoint closed intervals of swivel angles on (−π, π], sorted: the swivels a
+/// set of joint limits allows for one target.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SwivelRanges {
+    intervals: Vec<(f64, f64)>,
+}
+
+/// `x` in (−π, π].
+fn wrap(x: f64) -> f64 {
+    let y = x.rem_euclid(2.0 * PI);
+    if y > PI {
+        y - 2.0 * PI
+    } else {
+        y
+    }
+}
+
+impl SwivelRanges {
+    /// Every swivel.
+    fn all() -> SwivelRanges {
+        SwivelRanges { intervals: vec![(-PI, PI)] }
+    }
+
+    /// No swivel.
+    fn none() -> SwivelRanges {
+        SwivelRanges { intervals: Vec::new() }
+    }
+
+    /// The arc from `lo` counter-clockwise to `hi` (any real angles; an arc of 2π or more is
+    /// everything).
+    fn arc(lo: f64, length: f64) -> SwivelRanges {
+        if length >= 2.0 * PI {
+            return SwivelRanges::all();
+        }
+        if length < 0.0 {
+            return SwivelRanges::none();
+        }
+        let start = wrap(lo);
+        let end = start + length;
+        if end <= PI {
+            SwivelRanges { intervals: vec![(start, end)] }
+        } else {
+            SwivelRanges { intervals: vec![(-PI, end - 2.0 * PI), (start, PI)] }
+        }
+    }
+
+    fn intersect(&self, other: &SwivelRanges) -> SwivelRanges {
+        let mut intervals = Vec::new();
+        for &(a, b) in &self.intervals {
+            for &(c, d) in &other.intervals {
+                let (lo, hi) = (a.max(c), b.min(d));
+                if lo <= hi {
+                    intervals.push((lo, hi));
+                }
+            }
+        }
+        intervals.sort_by(|x, y| x.0.total_cmp(&y.0));
+        SwivelRanges { intervals }
+    }
+
+    /// The intervals, as `(from, to)` pairs in radians on (−π, π], sorted and disjoint (an
+    /// arc through ±π is two of them).
+    pub fn intervals(&self) -> &[(f64, f64)] {
+        &self.intervals
+    }
+
+    /// True when no swivel is allowed.
+    pub fn is_empty(&self) -> bool {
+        self.intervals.is_empty()
+    }
+
+    /// Whether the swivel `s` (any angle; taken modulo 2π) is allowed.
+    pub fn contains(&self, s: f64) -> bool {
+        let s = wrap(s);
+        self.intervals.iter().any(|&(lo, hi)| lo <= s && s <= hi) || (s == PI && self.contains_minus_pi())
+    }
+
+    fn contains_minus_pi(&self) -> bool {
+        self.intervals.first().is_some_and(|&(lo, _)| lo <= -PI)
+    }
+
+    /// The allowed swivel nearest `s` on the circle (`s` itself, wrapped to (−π, π], when it
+    /// is allowed); `None` when nothing is.
+    pub fn closest(&self, s: f64) -> Option<f64> {
+        if self.contains(s) {
+            return Some(wrap(s));
+        }
+        let distance = |a: f64| {
+            let d = (wrap(s) - a).abs();
+            d.min(2.0 * PI - d)
+        };
+        self.intervals.iter().flat_map(|&(lo, hi)| [lo, hi]).min_by(|&a, &b| distance(a).total_cmp(&distance(b)))
+    }
+}
+
+/// The swivels where `a·cos ψ + b·sin ψ ≥ c`.
+fn cosine_condition(a: f64, b: f64, c: f64) -> SwivelRanges {
+    let r = a.hypot(b);
+    if r <= 1e-12 * (1.0 + c.abs()) {
+        return if c <= 0.0 { SwivelRanges::all() } else { SwivelRanges::none() };
+    }
+    let ratio = c / r;
+    if ratio <= -1.0 {
+        return SwivelRanges::all();
+    }
+    if ratio > 1.0 {
+        return SwivelRanges::none();
+    }
+    let centre = b.atan2(a);
+    let half = ratio.acos();
+    SwivelRanges::arc(centre - half, 2.0 * half)
+}
+
+macro_rules! joint_limits {
+    ($Limits:ident, $Cone:ident, $Limited:ident, $Arm:ident, $Pose:ident, $t:ident, $Vec3:ident) => {
+        /// A cone the upper arm's direction must stay in, in the shoulder's frame (the frame
+        /// of the targets).
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $Cone {
+            /// The cone's axis (any non-zero length).
+            pub axis: $Vec3,
+            /// Its half opening angle, radians in [0, π].
+            pub half_angle: $t,
+        }
+
+        /// Joint limits of the arm, as IKAN's `SRS` limb has them.
+        ///
+        /// ```
+        #[doc = concat!("use glam::", stringify!($Vec3), " as V;")]
+        #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.4, 1.3)?;")]
+        #[doc = concat!("let limits = ik::", stringify!($Limits), " {")]
+        ///     elbow: (0.0, 2.5),
+        #[doc = concat!("    shoulder_cone: Some(ik::", stringify!($Cone), " { axis: V::new(1.0, 0.0, 1.0), half_angle: 1.2 }),")]
+        ///     shoulder_twist: Some((-1.5, 1.5)),
+        /// };
+        /// let target = V::new(1.0, 0.8, 1.2);
+        /// let ranges = arm.feasible_swivels(target, &limits)?;
+        /// let limited = arm.solve_limited(target, 3.0, &limits)?;
+        /// assert!(ranges.contains(limited.swivel as f64));
+        /// # Ok::<(), ik::IkError>(())
+        /// ```
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $Limits {
+            /// The elbow's bend range `(min, max)` within [0, π] (0: straight).
+            pub elbow: ($t, $t),
+            /// The cone the upper arm must stay in, if any.
+            pub shoulder_cone: Option<$Cone>,
+            /// The range `(min, max)` within [−π, π] of the shoulder's twist about the upper
+            /// arm: the twist of the swing–twist split of the shoulder rotation about the rest
+            /// direction of the upper arm (`+Z`), if limited.
+            pub shoulder_twist: Option<($t, $t)>,
+        }
+
+        /// A pose solved within joint limits, and the swivel it was solved with.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $Limited {
+            /// The pose.
+            pub pose: $Pose,
+            /// The swivel used: the one asked for where it is feasible, else the closest
+            /// feasible one.
+            pub swivel: $t,
+        }
+
+        impl $Limits {
+            fn validate(&self) -> Result<(), IkError> {
+                let pi = PI as $t;
+                let (lo, hi) = self.elbow;
+                let mut valid = lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo <= hi && hi <= pi;
+                if let Some(cone) = self.shoulder_cone {
+                    valid &= cone.axis.is_finite() && cone.axis.length() > 0.0;
+                    valid &= cone.half_angle.is_finite() && (0.0..=pi).contains(&cone.half_angle);
+                }
+                if let Some((lo, hi)) = self.shoulder_twist {
+                    valid &= lo.is_finite() && hi.is_finite() && -pi <= lo && lo <= hi && hi <= pi;
+                }
+                if valid {
+                    Ok(())
+                } else {
+                    Err(IkError::InvalidLimits)
+                }
+            }
+        }
+
+        impl $Arm {
+            /// The target distance at which the elbow bends by `bend` (law of cosines).
+            fn distance_of_bend(&self, bend: $t) -> $t {
+                let (l1, l2) = (self.upper_arm(), self.forearm());
+                (l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * bend.cos()).max(0.0).sqrt()
+            }
+
+            /// The swivels the limits allow for the target `pw`, as disjoint intervals on
+            /// (−π, π]: empty when the elbow's bend at `|pw|` is outside its range, else the
+            /// intersection of the cone's and the twist's arcs, each in closed form.
+            ///
+            /// Errors: those of [`Self::solve`] for the target, and [`IkError::InvalidLimits`].
+            pub fn feasible_swivels(&self, pw: $Vec3, limits: &$Limits) -> Result<SwivelRanges, IkError> {
+                limits.validate()?;
+                // The configuration at swivel 0; every other is it turned about the target line.
+                let zero = self.solve(pw, 0.0)?;
+                let bend = 2.0 * zero.elbow.x.atan2(zero.elbow.w);
+                let slack = 1e-4 as $t;
+                if bend < limits.elbow.0 - slack || bend > limits.elbow.1 + slack {
+                    return Ok(SwivelRanges::none());
+                }
+                let n = pw.normalize().widen();
+                let (elbow, _) = self.forward(&zero);
+                let elbow = elbow.widen();
+                let centre = n * elbow.dot(n);
+                let u = elbow - centre;
+                let v = n.cross(u);
+                let mut ranges = SwivelRanges::all();
+                if let Some(cone) = limits.shoulder_cone {
+                    // elbow(ψ)·a ≥ L1 cos h, elbow(ψ) = centre + cos ψ u + sin ψ v.
+                    let a = cone.axis.widen().normalize();
+                    let c = self.upper_arm() as f64 * (cone.half_angle as f64).cos() - centre.dot(a);
+                    ranges = ranges.intersect(&cosine_condition(u.dot(a), v.dot(a), c));
+                }
+                if let Some((lo, hi)) = limits.shoulder_twist {
+                    // shoulder(ψ) = (cos ψ/2 + sin ψ/2 n) q₀: its w and z are linear in the half
+                    // angle's cosine and sine, and the twist is 2·atan(z / w).
+                    let q0 = zero.shoulder.widen();
+                    let nq = DQuat::from_xyzw(n.x, n.y, n.z, 0.0) * q0;
+                    ranges = ranges.intersect(&twist_range((q0.w, q0.z), (nq.w, nq.z), lo as f64, hi as f64));
+                }
+                Ok(ranges)
+            }
+
+            /// Solves within the limits: with `swivel` where it is feasible, else with the
+            /// closest feasible swivel. Errors: those of [`Self::solve`];
+            /// [`IkError::OutsideLimits`] when no swivel is feasible — the elbow's bend at this
+            /// distance is outside its range (see [`Self::solve_limited_clamped`]) or the
+            /// shoulder limits exclude every swivel; [`IkError::InvalidLimits`].
+            pub fn solve_limited(&self, pw: $Vec3, swivel: $t, limits: &$Limits) -> Result<$Limited, IkError> {
+                if !swivel.is_finite() {
+                    return Err(IkError::NonFinite);
+                }
+                let ranges = self.feasible_swivels(pw, limits)?;
+                let swivel = ranges.closest(swivel as f64).ok_or(IkError::OutsideLimits)? as $t;
+                Ok($Limited { pose: self.solve(pw, swivel)?, swivel })
+            }
+
+            /// Like [`Self::solve_limited`], but a target whose distance needs an elbow bend
+            /// outside its range (or is out of reach) is moved along its ray to the nearest
+            /// distance the elbow allows.
+            pub fn solve_limited_clamped(&self, pw: $Vec3, swivel: $t, limits: &$Limits) -> Result<$Limited, IkError> {
+                limits.validate()?;
+                if !pw.is_finite() || !swivel.is_finite() {
+                    return Err(IkError::NonFinite);
+                }
+                let (near, far) = (self.distance_of_bend(limits.elbow.1), self.distance_of_bend(limits.elbow.0));
+                let (min, max) = self.reach();
+                let distance = pw.length().clamp(near.max(min), far.min(max));
+                let direction = pw.try_normalize().unwrap_or($Vec3::Z);
+                self.solve_limited(direction * distance, swivel, limits)
+            }
+        }
+    };
+}
+
+/// The swivels whose shoulder twist `2·atan(z / w)` lies in `[lo, hi]`, where the shoulder's
+/// `(w, z)` at swivel ψ is `cos(ψ/2)·a + sin(ψ/2)·b`.
+fn twist_range(a: (f64, f64), b: (f64, f64), lo: f64, hi: f64) -> SwivelRanges {
+    if hi - lo >= 2.0 * PI - 1e-12 {
+        return SwivelRanges::all();
+    }
+    // A singular map from the half angle to (w, z): the twist does not depend on the swivel.
+    let singular = (a.0 * b.1 - a.1 * b.0).abs() <= 1e-12 * a.0.hypot(a.1) * b.0.hypot(b.1);
+    let twist = |psi: f64| {
+        let (c, s) = ((0.5 * psi).cos(), (0.5 * psi).sin());
+        let (w, z) = (c * a.0 + s * b.0, c * a.1 + s * b.1);
+        2.0 * (z / w).atan()
+    };
+    let inside = |psi: f64| {
+        let t = twist(psi);
+        lo <= t && t <= hi
+    };
+    // The swivel where the twist is `angle`: (w, z) ∥ (cos(angle/2), sin(angle/2)), i.e.
+    // (−sin m·a_w + cos m·a_z) cos γ + (−sin m·b_w + cos m·b_z) sin γ = 0 with γ = ψ/2.
+    let boundary = |angle: f64| {
+        let m = 0.5 * angle;
+        let (p, q) = (-m.sin() * a.0 + m.cos() * a.1, -m.sin() * b.0 + m.cos() * b.1);
+        if p.hypot(q) <= 1e-12 {
+            return None;
+        }
+        Some(wrap(2.0 * (-p).atan2(q)))
+    };
+    match (boundary(lo), boundary(hi)) {
+        (Some(from), Some(to)) if lo < hi && !singular => {
+            // The twist is monotonic in ψ between its boundaries: the arc from `from` to `to`
+            // or the other one, whichever holds a twist inside.
+            let length = (to - from).rem_euclid(2.0 * PI);
+            let forward = SwivelRanges::arc(from, length);
+            let middle = from + 0.5 * length;
+            if inside(middle) {
+                forward
+            } else {
+                SwivelRanges::arc(to, 2.0 * PI - length)
+            }
+        }
+        // The twist does not depend on the swivel (or the range is one angle): all or nothing.
+        _ => {
+            if inside(0.0) {
+                SwivelRanges::all()
+            } else {
+                SwivelRanges::none()
+            }
+        }
+    }
+}
+
+joint_limits!(JointLimits, Cone, LimitedPose, Arm, ArmPose, f32, Vec3);
+joint_limits!(DJointLimits, DCone, DLimitedPose, DArm, DArmPose, f64, DVec3);
