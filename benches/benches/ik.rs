@@ -4,14 +4,15 @@
 //! time per solve (`Throughput::Elements`). Every run writes every pose and consumes them all
 //! ([`benches::timing`]).
 //!
-//! The parallel rows solve 100 000 targets per run.
+//! The parallel rows solve 100 000 targets per run; the two-bone rows 1024 skeleton chains
+//! ([`benches::two_bone`]).
 //!
 //! `cargo bench -p benches --bench ik`
 
 use benches::{inputs_f32, inputs_f64, many_inputs_f32, peers, timing, L1, L2, TARGETS};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use glam::{DQuat, Quat};
-use ik::{ArmPose, DArmPose};
+use ik::{ArmPose, DArmPose, TwoBoneCorrection};
 
 fn ik_f32(c: &mut Criterion) {
     let (targets, swivels) = inputs_f32();
@@ -50,6 +51,21 @@ fn ik_parallel_f32(c: &mut Criterion) {
     group.finish();
 }
 
+fn two_bone(c: &mut Criterion) {
+    let jobs = benches::two_bone::jobs(TARGETS);
+    let mut group = c.benchmark_group("two_bone");
+    group.throughput(Throughput::Elements(TARGETS as u64));
+    let corrections = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; TARGETS];
+    let units = vec![(); TARGETS];
+    benches::two_bone::each(&mut timing::Criterion {
+        group: &mut group,
+        targets: &jobs,
+        swivels: &units,
+        poses: corrections,
+    });
+    group.finish();
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .warm_up_time(std::time::Duration::from_millis(1500))
@@ -57,5 +73,5 @@ fn config() -> Criterion {
         .sample_size(30)
 }
 
-criterion_group! { name = benches; config = config(); targets = ik_f32, ik_f64, ik_parallel_f32 }
+criterion_group! { name = benches; config = config(); targets = ik_f32, ik_f64, ik_parallel_f32, two_bone }
 criterion_main!(benches);

@@ -5,9 +5,9 @@
 //! loop as the benchmark ([`benches::peers`], [`benches::timing`]).
 //!
 //! `cargo build --release -p benches --example min_time`, then
-//! `target/release/examples/min_time f32 cga` (`f32`, `f64`, or `parallel` for the f32 batch
-//! on 100 000 targets and 1, 2 and all threads; then names from the peers' lists,
-//! comma-separated, none for all).
+//! `target/release/examples/min_time f32 cga` (`f32`, `f64`, `parallel` for the f32 batch
+//! on 100 000 targets and 1, 2 and all threads, or `two_bone` for the skeleton chains; then
+//! names from the lists, comma-separated, none for all).
 
 use benches::{inputs_f32, inputs_f64, many_inputs_f32, peers, timing, L1, L2};
 use glam::{DQuat, Quat};
@@ -46,7 +46,23 @@ fn main() {
             peers::each_parallel_f32(l1, l2, &mut visitor);
             visitor.best
         }
-        other => panic!("{other:?}: f32, f64 or parallel"),
+        "two_bone" => {
+            let jobs = benches::two_bone::jobs(benches::TARGETS);
+            let units = vec![(); jobs.len()];
+            let corrections =
+                vec![ik::TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];
+            let mut visitor = timing::MinTime {
+                runs,
+                selected,
+                targets: &jobs,
+                swivels: &units,
+                poses: corrections,
+                best: Vec::new(),
+            };
+            benches::two_bone::each(&mut visitor);
+            visitor.best
+        }
+        other => panic!("{other:?}: f32, f64, parallel or two_bone"),
     };
     let line: Vec<String> = best.iter().map(|(name, time)| format!("{name} {time:.1}")).collect();
     println!("{}", line.join("  "));

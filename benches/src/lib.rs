@@ -20,6 +20,7 @@ pub mod glam_by_hand;
 pub mod natural;
 pub mod peers;
 pub mod timing;
+pub mod two_bone;
 
 use glam::{DVec3, Vec3};
 

@@ -109,3 +109,31 @@ fn no_timing_loop_outside_the_timing_module() {
         }
     }
 }
+
+/// The two-bone rows write every correction, and each is `TwoBoneIk::solve`'s for its job —
+/// which puts the chain's end on the target (`ik/tests/two_bone.rs`).
+#[test]
+fn the_two_bone_rows_write_every_correction_like_solve() {
+    struct Check {
+        jobs: Vec<ik::TwoBoneIk>,
+        seen: Vec<&'static str>,
+    }
+    impl Visitor<ik::TwoBoneIk, (), ik::TwoBoneCorrection> for Check {
+        fn visit(
+            &mut self,
+            name: &'static str,
+            mut solve_all: impl FnMut(&[ik::TwoBoneIk], &[()], &mut [ik::TwoBoneCorrection]),
+        ) {
+            let empty = ik::TwoBoneCorrection { start: glam::Quat::NAN, mid: glam::Quat::NAN, reached: false };
+            let mut out = vec![empty; self.jobs.len()];
+            solve_all(&self.jobs, &vec![(); self.jobs.len()], &mut out);
+            for (job, correction) in self.jobs.iter().zip(&out) {
+                assert_eq!(*correction, job.solve().unwrap(), "{name}");
+            }
+            self.seen.push(name);
+        }
+    }
+    let mut check = Check { jobs: benches::two_bone::jobs(benches::TARGETS), seen: Vec::new() };
+    benches::two_bone::each(&mut check);
+    assert_eq!(check.seen, ["two_bone", "two_bone_many"]);
+}
