@@ -104,7 +104,7 @@ macro_rules! two_bone {
                     return Ok($Correction { start: $Quat::IDENTITY, mid: $Quat::IDENTITY, reached: false });
                 }
                 let (_, start_rotation, s) = self.start.to_scale_rotation_translation();
-                let (_, mid_rotation, m) = self.mid.to_scale_rotation_translation();
+                let m = self.mid.w_axis.truncate();
                 let e = self.end.w_axis.truncate();
                 let (upper, lower) = (m - s, e - m);
                 let (l1, l2) = (upper.length(), lower.length());
@@ -125,7 +125,7 @@ macro_rules! two_bone {
 
                 // The chain's current hinge (model space); a positive turn about it opens the
                 // angle between the bones.
-                let hinge = (mid_rotation * self.mid_axis).normalize();
+                let hinge = self.mid.transform_vector3(self.mid_axis).try_normalize().ok_or(IkError::DegenerateBone)?;
                 // The target's direction: the current end's (or upper arm's) if it is at the start.
                 let tiny = TINY * scale;
                 let direction = [to_target, e - s, upper].into_iter().find(|v| v.length() > tiny).unwrap_or($Vec3::Z).normalize();
@@ -143,13 +143,29 @@ macro_rules! two_bone {
                 let pose = arm.solve_clamped(to_target, swivel)?;
                 let (elbow, wrist) = arm.forward(&pose);
 
-                // The mid correction: from the current opening angle to the solved one.
-                let opening = |a: $Vec3, b: $Vec3| hinge.dot(a.cross(b)).atan2(a.dot(b));
-                let current = opening(-upper, lower);
-                let solved = core::$t::consts::PI - 2.0 * pose.elbow.x.atan2(pose.elbow.w);
-                let bend = solved - current;
-                let mid = $Quat::from_axis_angle(self.mid_axis.normalize(), bend);
-                let lower_bent = $Quat::from_axis_angle(hinge, bend) * lower;
+                // The mid correction: a turn about the hinge from the current opening angle φ
+                // to the solved one ψ = π − bend, built from their cosines and sines (no angle):
+                // the turn by Δ = ψ − φ is the unit quaternion along (1 + cos Δ, sin Δ · axis).
+                let (a, b) = (-upper, lower);
+                let (cos_current, sin_current) = (a.dot(b), hinge.dot(a.cross(b)));
+                let norm = (cos_current * cos_current + sin_current * sin_current).sqrt();
+                let (cos_current, sin_current) = if norm > 0.0 { (cos_current / norm, sin_current / norm) } else { (1.0, 0.0) };
+                // The solved elbow is from_rotation_x(bend): (x, w) = (sin, cos) of bend / 2.
+                let (x, w) = (pose.elbow.x, pose.elbow.w);
+                let (cos_solved, sin_solved) = (x * x - w * w, 2.0 * w * x);
+                let cos_turn = cos_solved * cos_current + sin_solved * sin_current;
+                let sin_turn = sin_solved * cos_current - cos_solved * sin_current;
+                let turn_about = |axis: $Vec3| {
+                    if 1.0 + cos_turn > 1e-3 {
+                        let v = axis * sin_turn;
+                        $Quat::from_xyzw(v.x, v.y, v.z, 1.0 + cos_turn).normalize()
+                    } else {
+                        // Near a half turn: the axis–angle form is the well-conditioned one.
+                        $Quat::from_axis_angle(axis, sin_turn.atan2(cos_turn))
+                    }
+                };
+                let mid = turn_about(self.mid_axis.normalize());
+                let lower_bent = turn_about(hinge) * lower;
 
                 // The start correction: the rotation taking the bent chain onto the solved one,
                 // fixed by its end (or elbow, for a chain folded onto the start) and its hinge.
@@ -208,12 +224,12 @@ macro_rules! two_bone {
                 if (self.mid_axis.length() - 1.0).abs() > 1e-3 {
                     return Err(IkError::InvalidAxis);
                 }
-                // A joint's rotation is read from its matrix: it must be invertible.
-                for matrix in [self.start, self.mid] {
-                    let determinant = matrix.determinant();
-                    if determinant == 0.0 || !determinant.is_finite() {
-                        return Err(IkError::DegenerateBone);
-                    }
+                // The start joint's rotation is read from its matrix: it must be invertible
+                // (the 3×3 part's determinant, a triple product).
+                let (x, y, z) = (self.start.x_axis.truncate(), self.start.y_axis.truncate(), self.start.z_axis.truncate());
+                let determinant = x.dot(y.cross(z));
+                if determinant == 0.0 || !determinant.is_finite() {
+                    return Err(IkError::DegenerateBone);
                 }
                 let (s, m, e) = (self.start.w_axis.truncate(), self.mid.w_axis.truncate(), self.end.w_axis.truncate());
                 if (m - s).length() == 0.0 || (e - m).length() == 0.0 {
