@@ -304,17 +304,13 @@ impl Expander {
             p.len() > terms && (!(b.origin || b.infinity) || large_orthonormal(b.euclidean))
         };
         let null = blade::to_null_basis(&value);
-        let named: Vec<String> = null.iter().filter(|(b, p)| worth(b, p)).map(|(b, _)| b.name()).collect();
+        let chosen: Vec<bool> = null.iter().map(|(b, p)| worth(b, p)).collect();
+        let named: Vec<String> = null.keys().zip(&chosen).filter(|(_, &c)| c).map(|(b, _)| b.name()).collect();
         if named.is_empty() {
             return (value, named);
         }
-        let cut: Vec<_> = null
-            .into_iter()
-            .map(|(b, p)| {
-                let p = if worth(&b, &p) { self.cut(&p) } else { p };
-                (b, p)
-            })
-            .collect();
+        let cut: Vec<_> =
+            null.into_iter().zip(chosen).map(|((b, p), c)| (b, if c { self.cut(&p) } else { p })).collect();
         (blade::from_null_basis(cut), named)
     }
 
