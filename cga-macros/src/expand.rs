@@ -31,6 +31,9 @@ pub const CUT_TERMS: usize = 48;
 /// every coefficient.
 pub const LET_TERMS: usize = 1;
 
+/// [`LET_TERMS`] for a `let` whose value is read only once.
+pub const ONCE_TERMS: usize = 2;
+
 /// A Rust value the block reads: a parameter of the generated function.
 pub struct Input {
     /// The parameter's name inside the generated function.
@@ -90,6 +93,17 @@ pub fn up(coordinates: &[Polynomial], atoms: &Atoms) -> Multivector {
     blade::from_null_basis(null)
 }
 
+/// How many times `expr` reads the name `name`.
+fn reads(expr: &Expr, name: &str) -> usize {
+    match &expr.kind {
+        ExprKind::Name(ident) => usize::from(ident == name),
+        ExprKind::Number(_) | ExprKind::RustValue(_) => 0,
+        ExprKind::Negate(inner) => reads(inner, name),
+        ExprKind::Binary(_, left, right) => reads(left, name) + reads(right, name),
+        ExprKind::Call(_, arguments) => arguments.iter().map(|a| reads(a, name)).sum(),
+    }
+}
+
 /// Evaluates a parsed block.
 pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
     let mut expander = Expander {
@@ -100,7 +114,23 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
         errors: Errors::default(),
         choices: Vec::new(),
     };
-    for statement in &block.statements {
+    // How often each name is read after its `let` (a later `let` of the same name starts anew).
+    let mut uses: Vec<usize> = Vec::new();
+    for (i, statement) in block.statements.iter().enumerate() {
+        let name = statement.name.to_string();
+        let mut count = 0;
+        for later in &block.statements[i + 1..] {
+            count += reads(&later.value, &name);
+            if later.name == statement.name {
+                break;
+            }
+        }
+        if block.statements[i + 1..].iter().all(|later| later.name != statement.name) {
+            count += block.tail.iter().map(|t| reads(t, &name)).sum::<usize>();
+        }
+        uses.push(count);
+    }
+    for (statement, &uses) in block.statements.iter().zip(&uses) {
         let name = statement.name.to_string();
         if !matches!(blade::lookup(&name), Lookup::NotABlade) {
             expander.errors.spanned(&statement.name, format!("`{name}` is a blade name and cannot be rebound"));
@@ -110,7 +140,11 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
             // Large coefficients are named once, here, so every later use shares the temporaries.
             Binding::Value { value, ty } => {
                 let value = expander.value_numbered(&name, value);
-                let (value, named) = expander.bounded(value, LET_TERMS);
+                // A value read once gains nothing from naming its two-term sums: its one use
+                // expands them, and the chain is shorter so (the ik block's elbow direction:
+                // named, the f32 solve took 34 ns instead of 31).
+                let terms = if uses <= 1 { ONCE_TERMS } else { LET_TERMS };
+                let (value, named) = expander.bounded(value, terms);
                 if !named.is_empty() {
                     expander.choices.push(format!(
                         "`{name}`: the sum{} in {} named (computed once, then multiplied as a number)",
@@ -456,6 +490,7 @@ impl Expander {
             },
             _ => None,
         };
+        let value = self.divided_names(value);
         value.map(|_, p| {
             if p.terms().filter(|(m, _)| definition(m).is_some()).count() < 2 {
                 return p.clone();
@@ -474,6 +509,43 @@ impl Expander {
             } else {
                 p.clone()
             }
+        })
+    }
+
+    /// A named sum divided by a power of an atom its definition holds is better expanded:
+    /// `t / d` with `t = ½(d² + δ)` is `½(d + δ/d)`, one multiplication fewer than computing
+    /// `d²` to divide it away. Where a term `c · t · m` has such an `m` and the expansion costs
+    /// fewer multiplications (counting the sum's own), it replaces the term.
+    fn divided_names(&self, value: Multivector) -> Multivector {
+        let degree = |p: &Polynomial| -> u32 {
+            p.terms().map(|(m, _)| m.iter().map(|&(_, e)| e.unsigned_abs()).sum::<u32>()).sum()
+        };
+        value.map(|_, p| {
+            let mut out = Polynomial::zero();
+            for (monomial, c) in p.terms() {
+                let term = Polynomial::term(monomial.clone(), c);
+                let named = monomial.iter().find_map(|&(t, e)| match self.atoms.definition(t) {
+                    Atom::Cut(definition) if e == 1 && definition.len() > 1 => Some((t, definition)),
+                    _ => None,
+                });
+                let Some((t, definition)) = named else {
+                    out = out.add(&term);
+                    continue;
+                };
+                let divides = monomial.iter().any(|&(a, e)| e < 0 && definition.atoms_in().any(|b| b == a));
+                if !divides {
+                    out = out.add(&term);
+                    continue;
+                }
+                let rest: Monomial = monomial.iter().copied().filter(|&(a, _)| a != t).collect();
+                let expanded = definition.mul(&Polynomial::term(rest, c), &self.atoms);
+                if expanded.len() <= definition.len() && degree(&expanded) < degree(&term) + degree(definition) {
+                    out = out.add(&expanded);
+                } else {
+                    out = out.add(&term);
+                }
+            }
+            out
         })
     }
 

@@ -59,7 +59,7 @@ fn through_and_along_full_extension_the_pose_moves_with_the_target() {
     let side = direction.any_orthonormal_vector();
     // Out to full reach and back along the same ray: the bend goes through 0.
     let mut radial = line(direction * 2.5, direction * 2.7, 1000);
-    radial.extend(line(direction * 2.7, direction * 2.5, 1000));
+    radial.extend(line(direction * 2.7, direction * 2.5, 1000).into_iter().skip(1));
     // Along the sphere of full reach, the arm straight all the way.
     let tangential: Vec<Vec3> = (0..=2000).map(|i| (direction + side * (i as f32 * 5e-4)).normalize() * 2.7).collect();
     for (what, path) in [("radial", radial), ("tangential", tangential)] {

@@ -8,7 +8,7 @@ fn the_solver_block_costs_no_more_than_today() {
     let ops = ik::EXPANSION.operations;
     println!("{}", ops);
     assert!(ops.multiplications <= 65, "{ops}");
-    assert!(ops.additions <= 28, "{ops}");
+    assert!(ops.additions <= 27, "{ops}");
     assert!(ops.divisions <= 4, "{ops}");
     assert!(ops.square_roots <= 4, "{ops}");
     // The block takes cos θ and sin θ: the solver computes them with one sin_cos call.

@@ -83,7 +83,7 @@ fn the_listing_agrees_with_the_dense_reference() {
 fn the_listing_costs_no_more_than_today() {
     let ops = PAPER_LISTING.operations;
     println!("{ops}");
-    assert!(ops.multiplications <= 122 && ops.additions <= 44, "{ops}");
+    assert!(ops.multiplications <= 117 && ops.additions <= 42, "{ops}");
     assert!(ops.divisions <= 7 && ops.square_roots <= 8, "{ops}");
 }
 
