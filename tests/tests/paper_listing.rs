@@ -4,7 +4,7 @@
 //! this project's rotor convention — against the same lines on the
 //! dense reference `Multivector`, and its cost today: the baseline issue 10's optimiser is
 //! measured against (Maple's simplification: 82 mul / 42 add / 5 div / 7 sqrt; the hand-tuned
-//! `ik` block: 65 / 28 / 4 / 4).
+//! `ik` block: 65 / 27 / 4 / 4).
 //!
 //! `let qs: Rotor` and `let p_e: Point` type: the blades that vanish only through relations
 //! between earlier results (the elbow lies on the sphere it was cut from) are found to be 0 by
@@ -78,7 +78,7 @@ fn the_listing_agrees_with_the_dense_reference() {
 
 /// Today's cost of the listing as written (763 mul / 609 add before `let`s were named
 /// automatically, 187 / 75 before named divisors cancelled): a bound that may only go down (issue 10's target is
-/// Maple's 82 mul / 42 add / 5 div / 7 sqrt, the goal the hand-tuned block's 65 / 28 / 4 / 4).
+/// Maple's 82 mul / 42 add / 5 div / 7 sqrt, the goal the hand-tuned block's 65 / 27 / 4 / 4).
 #[test]
 fn the_listing_costs_no_more_than_today() {
     let ops = PAPER_LISTING.operations;
