@@ -202,6 +202,26 @@ impl Point<'_> {
     }
 }
 
+/// `p` evaluated at successive points of the fixed sequence (those off the facts' variety
+/// skipped, at most [`ATTEMPTS`] tried), each with the point (its atoms' values kept for
+/// further evaluations); `None` where the evaluation divides by 0 or overflowed.
+fn evaluations<'a>(p: &'a Polynomial, atoms: &'a Atoms) -> impl Iterator<Item = Option<(Point<'a>, u64)>> + 'a {
+    (0..ATTEMPTS).filter_map(move |attempt| {
+        let mut point = Point {
+            atoms,
+            seed: mix(0x5EED_0000 + attempt),
+            values: HashMap::new(),
+            angles: HashMap::new(),
+            rooted: false,
+        };
+        match point.polynomial(p) {
+            Ok(value) => Some(Some((point, value))),
+            Err(Miss::Unknown) => Some(None),
+            Err(Miss::Retry) => None,
+        }
+    })
+}
+
 /// Whether `p` mentions a named temporary (only then can it be 0 without being the zero
 /// polynomial).
 pub fn names_a_temporary(p: &Polynomial, atoms: &Atoms) -> bool {
@@ -226,20 +246,12 @@ pub fn is_zero(p: &Polynomial, atoms: &Atoms) -> bool {
         return false;
     }
     let (mut zeros, mut rooted) = (0, false);
-    for attempt in 0..ATTEMPTS {
-        let mut point = Point {
-            atoms,
-            seed: mix(0x5EED_0000 + attempt),
-            values: HashMap::new(),
-            angles: HashMap::new(),
-            rooted: false,
-        };
-        match point.polynomial(p) {
-            Ok(0) => zeros += 1,
-            Ok(_) | Err(Miss::Unknown) => return false,
-            Err(Miss::Retry) => continue,
+    for evaluation in evaluations(p, atoms) {
+        match evaluation {
+            Some((point, 0)) => rooted |= point.rooted,
+            Some(_) | None => return false,
         }
-        rooted |= point.rooted;
+        zeros += 1;
         if zeros >= if rooted { ROOTED_POINTS } else { POINTS } {
             return true;
         }
@@ -274,24 +286,8 @@ pub fn simpler_equal(p: &Polynomial, atoms: &Atoms) -> Option<Polynomial> {
     if p.len() < 2 || !names_a_temporary(p, atoms) {
         return None;
     }
-    let mut points = Vec::new();
-    for attempt in 0..ATTEMPTS {
-        if points.len() == SCREENING_POINTS {
-            break;
-        }
-        let mut point = Point {
-            atoms,
-            seed: mix(0x5EED_0000 + attempt),
-            values: HashMap::new(),
-            angles: HashMap::new(),
-            rooted: false,
-        };
-        match point.polynomial(p) {
-            Ok(value) => points.push((point, value)),
-            Err(Miss::Unknown) => return None,
-            Err(Miss::Retry) => continue,
-        }
-    }
+    let points: Option<Vec<(Point, u64)>> = evaluations(p, atoms).take(SCREENING_POINTS).collect();
+    let mut points = points?;
     if points.len() < SCREENING_POINTS {
         return None;
     }

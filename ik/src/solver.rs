@@ -254,7 +254,21 @@ macro_rules! arm_solver {
             /// # Ok::<(), ik::IkError>(())
             /// ```
             pub fn solve_clamped(&self, pw: $Vec3, swivel: $t) -> Result<$Pose, IkError> {
-                if !pw.is_finite() || !swivel.is_finite() {
+                if !swivel.is_finite() {
+                    return Err(IkError::NonFinite);
+                }
+                Ok(self.solve_reachable(self.clamped_target(pw)?, swivel))
+            }
+
+            /// [`Self::solve_clamped`] with the swivel given by its sine and cosine (unit).
+            pub(crate) fn solve_clamped_sin_cos(&self, pw: $Vec3, (sin, cos): ($t, $t)) -> Result<$Pose, IkError> {
+                Ok(self.solve_reachable_sin_cos(self.clamped_target(pw)?, (sin, cos)))
+            }
+
+            /// The target moved along its ray into the reachable shell (see
+            /// [`Self::solve_clamped`]).
+            fn clamped_target(&self, pw: $Vec3) -> Result<$Vec3, IkError> {
+                if !pw.is_finite() {
                     return Err(IkError::NonFinite);
                 }
                 let (min, max) = self.reach();
@@ -265,14 +279,13 @@ macro_rules! arm_solver {
                 // The ray's direction from the target scaled by its largest coordinate: neither
                 // |pw| (which can overflow) nor max / |pw| (which can underflow) is needed.
                 let direction = (pw / pw.abs().max_element()).normalize();
-                let clamped = if distance > max {
+                Ok(if distance > max {
                     direction * max
                 } else if distance < min {
                     direction * min
                 } else {
                     pw
-                };
-                Ok(self.solve_reachable(clamped, swivel))
+                })
             }
 
             /// `|pw|`; in units of its largest coordinate where the plain sum of squares would
@@ -294,6 +307,15 @@ macro_rules! arm_solver {
             /// that a caller's loop holds the straight-line kernel (as glam's methods are).
             #[inline]
             pub(crate) fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
+                // Inline polynomials (no libm call, nothing spilled around it); the library
+                // for angles beyond their range.
+                let sin_cos = if swivel.abs() <= $sin_cos_limit { $sin_cos(swivel) } else { swivel.sin_cos() };
+                self.solve_reachable_sin_cos(pw, sin_cos)
+            }
+
+            /// [`Self::solve_reachable`] with the swivel given by its sine and cosine.
+            #[inline(always)]
+            pub(crate) fn solve_reachable_sin_cos(&self, pw: $Vec3, sin_cos: ($t, $t)) -> $Pose {
                 // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
                 // square of the expansion far from overflow and underflow, whatever the units.
                 // (The same arithmetic as `solve_many`'s lanes, so both give the same poses.)
@@ -306,16 +328,16 @@ macro_rules! arm_solver {
                 let d = root * inverse_scale;
                 // The rare cases leave by a branch, not by selects that every solve would wait for.
                 if prescale != 1.0 || d < ZERO_WRIST || (n.x.abs() <= AXIS && n.y.abs() <= AXIS) {
-                    return self.solve_rare(pw, swivel);
+                    return self.solve_rare(pw, sin_cos);
                 }
-                self.kernel(d, n, swivel, false)
+                self.kernel(d, n, sin_cos, false)
             }
 
             /// [`Self::solve_reachable`] for an arm so short that `1 / (L1 + L2)` overflows, a
             /// wrist at the shoulder, or a target on the Z axis.
             #[cold]
             #[inline(never)]
-            fn solve_rare(&self, pw: $Vec3, swivel: $t) -> $Pose {
+            fn solve_rare(&self, pw: $Vec3, sin_cos: ($t, $t)) -> $Pose {
                 let UnitArm { inverse_scale, prescale, .. } = self.unit;
                 let p = pw * prescale * inverse_scale;
                 let d = p.length();
@@ -327,16 +349,13 @@ macro_rules! arm_solver {
                 // stands for the world's +Y, and the shoulder is turned back.
                 let turned = n.x.abs() <= AXIS && n.y.abs() <= AXIS;
                 let n = if turned { $Vec3::new(n.x, -n.z, n.y) } else { n };
-                self.kernel(d, n, swivel, turned)
+                self.kernel(d, n, sin_cos, turned)
             }
 
             /// The `cga!` kernel for distance `d` (in units of `L1 + L2`) and direction `n`.
             #[inline(always)]
-            fn kernel(&self, d: $t, n: $Vec3, swivel: $t, turned: bool) -> $Pose {
+            fn kernel(&self, d: $t, n: $Vec3, (sin, cos): ($t, $t), turned: bool) -> $Pose {
                 let UnitArm { l1, l2, delta, .. } = self.unit;
-                // Inline polynomials (no libm call, nothing spilled around it); the library
-                // for angles beyond their range.
-                let (sin, cos) = if swivel.abs() <= $sin_cos_limit { $sin_cos(swivel) } else { swivel.sin_cos() };
                 let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, cos, sin);
                 // The kernel returns the rotors' reverses, unit up to rounding: their (e23, e31,
                 // e12, scalar) are the quaternions' (x, y, z, w); qe's w is ≥ 0, and the
@@ -388,6 +407,25 @@ macro_rules! arm_solver {
                 let zero = reference.reject_from_normalized(axis).normalize_or_zero();
                 let towards = elbow_pos.reject_from_normalized(axis);
                 towards.dot(axis.cross(zero)).atan2(towards.dot(zero))
+            }
+
+            /// The sine and cosine of [`Self::swivel_of`] (unit; `(0, 1)` where it is 0 because
+            /// the elbow lies on the axis), without the angle.
+            pub(crate) fn swivel_sin_cos_of(&self, elbow_pos: $Vec3, wrist_pos: $Vec3) -> ($t, $t) {
+                let scale = self.l1 + self.l2;
+                let (elbow_pos, wrist_pos) = (elbow_pos / scale, wrist_pos / scale);
+                let tiny = $zero_wrist;
+                let wrist = if wrist_pos.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { wrist_pos };
+                let axis = wrist.normalize();
+                let zero = swivel_reference(wrist).reject_from_normalized(axis).normalize_or_zero();
+                let towards = elbow_pos.reject_from_normalized(axis);
+                let (sin, cos) = (towards.dot(axis.cross(zero)), towards.dot(zero));
+                let length = (sin * sin + cos * cos).sqrt();
+                if length > 0.0 && length.is_finite() {
+                    (sin / length, cos / length)
+                } else {
+                    (0.0, 1.0)
+                }
             }
 
             /// Like [`Self::solve`], with the swivel that keeps the elbow where `previous` had it:

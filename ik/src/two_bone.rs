@@ -4,14 +4,14 @@
 //! The geometry is the arm kernel's ([`crate::Arm::solve_clamped`]): the pole vector picks the
 //! swivel.
 
-use glam::{DMat3, DMat4, DQuat, DVec3, Mat3, Mat4, Quat, Vec3};
+use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
 
 use crate::batch::BatchError;
 use crate::{Arm, DArm, IkError};
 
 macro_rules! two_bone {
     (
-        $Job:ident, $Correction:ident, $Arm:ident, $t:ident, $Vec3:ident, $Quat:ident, $Mat3:ident, $Mat4:ident,
+        $Job:ident, $Correction:ident, $Arm:ident, $t:ident, $Vec3:ident, $Quat:ident, $Mat4:ident,
         tiny: $tiny:expr, parallel: $parallel:expr
     ) => {
         /// Distances below this fraction of the chain's length count as 0.
@@ -139,8 +139,15 @@ macro_rules! two_bone {
                     .map(|v| (v.reject_from_normalized(direction), v.length()))
                     .find(|&(perpendicular, length)| perpendicular.length() > PARALLEL * length)
                     .map_or_else(|| direction.any_orthonormal_vector(), |(perpendicular, _)| perpendicular);
-                let swivel = arm.swivel_of(side, to_target) + self.twist;
-                let pose = arm.solve_clamped(to_target, swivel)?;
+                // The swivel as its sine and cosine (no angle), turned by the twist.
+                let (sin, cos) = arm.swivel_sin_cos_of(side, to_target);
+                let (sin, cos) = if self.twist == 0.0 {
+                    (sin, cos)
+                } else {
+                    let (sin_twist, cos_twist) = self.twist.sin_cos();
+                    (sin * cos_twist + cos * sin_twist, cos * cos_twist - sin * sin_twist)
+                };
+                let pose = arm.solve_clamped_sin_cos(to_target, (sin, cos))?;
                 let (elbow, wrist) = arm.forward(&pose);
 
                 // The mid correction: a turn about the hinge from the current opening angle φ
@@ -155,17 +162,8 @@ macro_rules! two_bone {
                 let (cos_solved, sin_solved) = (x * x - w * w, 2.0 * w * x);
                 let cos_turn = cos_solved * cos_current + sin_solved * sin_current;
                 let sin_turn = sin_solved * cos_current - cos_solved * sin_current;
-                let turn_about = |axis: $Vec3| {
-                    if 1.0 + cos_turn > 1e-3 {
-                        let v = axis * sin_turn;
-                        $Quat::from_xyzw(v.x, v.y, v.z, 1.0 + cos_turn).normalize()
-                    } else {
-                        // Near a half turn: the axis–angle form is the well-conditioned one.
-                        $Quat::from_axis_angle(axis, sin_turn.atan2(cos_turn))
-                    }
-                };
-                let mid = turn_about(self.mid_axis.normalize());
-                let lower_bent = turn_about(hinge) * lower;
+                let mid = turn(self.mid_axis.normalize(), cos_turn, sin_turn);
+                let lower_bent = turn(hinge, cos_turn, sin_turn) * lower;
 
                 // The start correction: the rotation taking the bent chain onto the solved one,
                 // fixed by its end (or elbow, for a chain folded onto the start) and its hinge.
@@ -175,13 +173,15 @@ macro_rules! two_bone {
                 } else {
                     (upper, elbow)
                 };
-                let frame = |primary: $Vec3, secondary: $Vec3| {
-                    let x = primary.normalize();
-                    let y = secondary.reject_from_normalized(x).try_normalize().unwrap_or_else(|| x.any_orthonormal_vector());
-                    $Mat3::from_cols(x, y, x.cross(y))
-                };
-                let turn = $Quat::from_mat3(&(frame(to, solved_hinge) * frame(from, hinge).transpose()));
-                let start = start_rotation.inverse() * turn * start_rotation;
+                // The shortest arc from the one direction to the other, then the roll about the
+                // new direction that takes the hinge onto the solved hinge.
+                let (from, to) = (from.normalize(), to.normalize());
+                let align = $Quat::from_rotation_arc(from, to);
+                let (hinge_now, hinge_then) = ((align * hinge).reject_from_normalized(to), solved_hinge.reject_from_normalized(to));
+                let (cos_roll, sin_roll) = (hinge_now.dot(hinge_then), to.dot(hinge_now.cross(hinge_then)));
+                let length = (cos_roll * cos_roll + sin_roll * sin_roll).sqrt();
+                let roll = if length > 0.0 { turn(to, cos_roll / length, sin_roll / length) } else { $Quat::IDENTITY };
+                let start = start_rotation.inverse() * (roll * align) * start_rotation;
                 let (start, mid) = (canonical(start), canonical(mid));
                 if self.weight >= 1.0 {
                     return Ok($Correction { start, mid, reached });
@@ -239,6 +239,18 @@ macro_rules! two_bone {
             }
         }
 
+        /// The turn about the unit `axis` by the angle whose cosine and sine are given (unit):
+        /// the quaternion along `(1 + cos, sin · axis)`, without the angle; near a half turn,
+        /// where that vanishes, from the angle.
+        fn turn(axis: $Vec3, cos: $t, sin: $t) -> $Quat {
+            if 1.0 + cos > 1e-3 {
+                let v = axis * sin;
+                $Quat::from_xyzw(v.x, v.y, v.z, 1.0 + cos).normalize()
+            } else {
+                $Quat::from_axis_angle(axis, sin.atan2(cos))
+            }
+        }
+
         /// The same rotation with `w ≥ 0`, unit.
         fn canonical(q: $Quat) -> $Quat {
             let q = q.normalize();
@@ -253,12 +265,12 @@ macro_rules! two_bone {
 
 mod single {
     use super::*;
-    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, f32, Vec3, Quat, Mat3, Mat4, tiny: 1e-6, parallel: 1e-4);
+    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, f32, Vec3, Quat, Mat4, tiny: 1e-6, parallel: 1e-4);
 }
 
 mod double {
     use super::*;
-    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, f64, DVec3, DQuat, DMat3, DMat4, tiny: 1e-12, parallel: 1e-9);
+    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, f64, DVec3, DQuat, DMat4, tiny: 1e-12, parallel: 1e-9);
 }
 
 pub use double::{DTwoBoneCorrection, DTwoBoneIk};

@@ -18,7 +18,9 @@ fn allowed(arm: &Arm, pose: &ArmPose, limits: &JointLimits, margin: f32) -> bool
     if let Some((lo, hi)) = limits.shoulder_twist {
         let q = pose.shoulder;
         let twist = 2.0 * (q.z / q.w).atan();
-        ok &= twist >= lo - margin && twist <= hi + margin;
+        // On the circle: a twist of −π is the twist π of a range that ends there.
+        let within = |t: f32| t >= lo - margin && t <= hi + margin;
+        ok &= within(twist) || within(twist + 2.0 * PI) || within(twist - 2.0 * PI);
     }
     ok
 }
