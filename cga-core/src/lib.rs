@@ -39,7 +39,10 @@ mod scalar;
 
 pub use expansion::{Expansion, OperationCount};
 pub use multivector::Multivector;
-pub use named::{Circle, Line, NamedType, OriginSphere, Plane, Point, PointPair, Rotor, Sphere, Vector};
+pub use named::{
+    Circle, Line, Motor, NamedType, OriginSphere, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere, Translator,
+    Vector,
+};
 pub use scalar::Scalar;
 
 /// A block of conformal geometric algebra, expanded at compile time to scalar arithmetic.
@@ -122,13 +125,16 @@ mod tests {
     #[test]
     fn structs_have_the_macros_layouts() {
         let ours = [
+            layout_of::<Pseudoscalar<f32>>(),
             layout_of::<OriginSphere<f32>>(),
             layout_of::<Vector<f32>>(),
             layout_of::<Point<f32>>(),
             layout_of::<Rotor<f32>>(),
+            layout_of::<Translator<f32>>(),
             layout_of::<Sphere<f32>>(),
             layout_of::<Plane<f32>>(),
             layout_of::<Line<f32>>(),
+            layout_of::<Motor<f32>>(),
             layout_of::<Circle<f32>>(),
             layout_of::<PointPair<f32>>(),
             layout_of::<Multivector<f32>>(),

@@ -172,6 +172,59 @@ named_type! {
     Rotor { scalar, e23, e31, e12 }
 }
 
+named_type! {
+    /// A translator `1 + ½ einf t = 1 − ½ (t₁ e1inf + t₂ e2inf + t₃ e3inf)`: the sandwich
+    /// `T x ~T` moves by `t`. Converts to and from `glam::Vec3` / `DVec3` (the translation).
+    ///
+    /// ```
+    /// use cga_core::{cga, Point, Translator, Vector};
+    /// use glam::Vec3;
+    /// let t: Translator<f32> = Vec3::new(1.0, 2.0, 3.0).into();
+    /// let p: Point<f32> = Vec3::new(0.5, 0.0, -1.0).into();
+    /// // A translator from Rust is any such value to the macro (its scalar need not be 1), so
+    /// // the moved point's weight is divided out by `down`.
+    /// let moved: Vector<f32> = cga! { let t: Translator = t; let p: Point = p; down(t * p * reverse(t)) };
+    /// assert!(Vec3::from(moved).abs_diff_eq(Vec3::new(1.5, 2.0, 2.0), 1e-6));
+    /// assert_eq!(Vec3::from(t), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    Translator { scalar, e1inf, e2inf, e3inf }
+}
+
+named_type! {
+    /// A motor — a rigid motion, rotation then translation `T R` — with the even blades of a
+    /// rotor times a translator: `scalar`, `e23 e31 e12`, `e1inf e2inf e3inf` and
+    /// `e123inf`. The sandwich `M x ~M` rotates, then moves. Converts to and from
+    /// `(glam::Quat, glam::Vec3)` (rotation, translation) and `glam::Affine3A` (its rigid
+    /// part), and the f64 twins.
+    ///
+    /// ```
+    /// use cga_core::{cga, Motor, Point, Vector};
+    /// use glam::{Quat, Vec3};
+    /// let (q, t) = (Quat::from_rotation_z(0.5), Vec3::new(1.0, 2.0, 3.0));
+    /// let m = Motor::from((q, t));
+    /// let p: Point<f32> = Vec3::new(1.0, 0.0, 0.0).into();
+    /// // To the macro a Rust motor is any value of these blades (not known to be a versor),
+    /// // so the sandwich's vector part is taken and its weight divided out.
+    /// let moved: Vector<f32> = cga! { let m: Motor = m; let p: Point = p; down(grade(m * p * reverse(m), 1)) };
+    /// assert!(Vec3::from(moved).abs_diff_eq(q * Vec3::X + t, 1e-6));
+    /// let (q2, t2) = <(Quat, Vec3)>::from(m);
+    /// assert!(q2.abs_diff_eq(q, 1e-6) && t2.abs_diff_eq(t, 1e-6));
+    /// ```
+    Motor { scalar, e23, e31, e12, e1inf, e2inf, e3inf, e123inf }
+}
+
+named_type! {
+    /// A multiple of the pseudoscalar `I = e1∧e2∧e3∧e4∧e5 = e0123inf`.
+    ///
+    /// ```
+    /// use cga_core::{cga, Pseudoscalar};
+    /// let s = 2.0f64;
+    /// let i: Pseudoscalar<f64> = cga! { s * e12345 };
+    /// assert_eq!(i.e0123inf, 2.0);
+    /// ```
+    Pseudoscalar { e0123inf }
+}
+
 /// A normalised conformal point `up(x) = x + ½|x|² einf + e0`, stored as its Euclidean
 /// coordinates: `e0 = 1` and `einf = ½|x|²` are implied by the type.
 ///

@@ -32,15 +32,27 @@ const BIVECTOR: &[&str] = &["e23", "e31", "e12", "e1inf", "e2inf", "e3inf", "e01
 /// its value. `Circle` and `PointPair` share a layout; an untyped tail picks `Circle`.
 pub const NAMED_TYPES: &[NamedType] = &[
     NamedType { name: "Scalar", storage: Storage::Scalar },
+    NamedType { name: "Pseudoscalar", storage: Storage::Blades { fields: &["e0123inf"], fixed: &[] } },
     NamedType { name: "OriginSphere", storage: Storage::Blades { fields: &["e0", "einf"], fixed: &[] } },
     NamedType { name: "Vector", storage: Storage::Blades { fields: &["e1", "e2", "e3"], fixed: &[] } },
     NamedType { name: "Point", storage: Storage::Point },
     NamedType { name: "Rotor", storage: Storage::Blades { fields: &["scalar", "e23", "e31", "e12"], fixed: &[] } },
+    NamedType {
+        name: "Translator",
+        storage: Storage::Blades { fields: &["scalar", "e1inf", "e2inf", "e3inf"], fixed: &[] },
+    },
     NamedType { name: "Sphere", storage: Storage::Blades { fields: &["e1", "e2", "e3", "einf"], fixed: &[("e0", 1)] } },
     NamedType { name: "Plane", storage: Storage::Blades { fields: &["e1", "e2", "e3", "einf"], fixed: &[] } },
     NamedType {
         name: "Line",
         storage: Storage::Blades { fields: &["e23", "e31", "e12", "e1inf", "e2inf", "e3inf"], fixed: &[] },
+    },
+    NamedType {
+        name: "Motor",
+        storage: Storage::Blades {
+            fields: &["scalar", "e23", "e31", "e12", "e1inf", "e2inf", "e3inf", "e123inf"],
+            fixed: &[],
+        },
     },
     NamedType { name: "Circle", storage: Storage::Blades { fields: BIVECTOR, fixed: &[] } },
     NamedType { name: "PointPair", storage: Storage::Blades { fields: BIVECTOR, fixed: &[] } },

@@ -4,7 +4,10 @@
 //! drives every type; [`assert_close`] compares two dense multivectors coefficient-wise.
 #![forbid(unsafe_code)]
 
-use cga_core::{Circle, Line, Multivector, OriginSphere, Plane, Point, PointPair, Rotor, Sphere, Vector};
+use cga_core::{
+    Circle, Line, Motor, Multivector, OriginSphere, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere, Translator,
+    Vector,
+};
 
 /// A named type built from the first coefficients of a slice (in field order).
 pub trait Sample: Copy + Into<Multivector<f64>> {
@@ -36,6 +39,9 @@ sample! {
     Circle { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
     PointPair { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
     Rotor { scalar, e23, e31, e12 }
+    Translator { scalar, e1inf, e2inf, e3inf }
+    Motor { scalar, e23, e31, e12, e1inf, e2inf, e3inf, e123inf }
+    Pseudoscalar { e0123inf }
 }
 
 impl Sample for Multivector<f64> {

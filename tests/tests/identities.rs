@@ -173,3 +173,43 @@ proptest! {
         prop_assert!(inner.coefficients.iter().zip(&left.coefficients).all(|(x, y)| (x - y).abs() < 1e-12));
     }
 }
+
+proptest! {
+    /// `Motor::from((q, t))` is the product `T R` of the translator and the rotor, moves points
+    /// as `q * x + t`, and converts back to `(q, t)` and through `Affine3A`'s rigid part.
+    #[test]
+    fn a_motor_is_the_translator_times_the_rotor(
+        axis in prop::array::uniform3(-1.0..1.0f64),
+        angle in -3.1..3.1f64,
+        t in prop::array::uniform3(-5.0..5.0f64),
+        x in prop::array::uniform3(-5.0..5.0f64),
+    ) {
+        let axis = DVec3::from(axis);
+        prop_assume!(axis.length() > 1e-3);
+        let (q, t, x) = (DQuat::from_axis_angle(axis.normalize(), angle), DVec3::from(t), DVec3::from(x));
+        let motor = cga_core::Motor::from((q, t));
+        let translator = cga_core::Translator::from(t);
+        let product = Multivector::from(translator) * Multivector::from(Rotor::from(q));
+        let dense = Multivector::from(motor);
+        for (a, b) in dense.coefficients.iter().zip(&product.coefficients) {
+            prop_assert!((a - b).abs() <= 1e-12, "{dense:?} vs {product:?}");
+        }
+        // The sandwich moves a point as the rigid motion does.
+        let point = Point::from(x);
+        let moved: Vector<f64> = cga! {
+            let m: Motor = motor;
+            let p: Point = point;
+            down(grade(m * p * reverse(m), 1))
+        };
+        prop_assert!(DVec3::from(moved).abs_diff_eq(q * x + t, 1e-9));
+        // Round trips.
+        let (q2, t2) = <(DQuat, DVec3)>::from(motor);
+        prop_assert!((q2.abs_diff_eq(q, 1e-12) || q2.abs_diff_eq(-q, 1e-12)) && t2.abs_diff_eq(t, 1e-12));
+        prop_assert!(DVec3::from(translator).abs_diff_eq(t, 1e-15));
+        let affine = glam::DAffine3::from(motor);
+        prop_assert!(affine.transform_point3(x).abs_diff_eq(q * x + t, 1e-12));
+        let back = cga_core::Motor::from(affine);
+        let (q3, t3) = <(DQuat, DVec3)>::from(back);
+        prop_assert!((q3.abs_diff_eq(q, 1e-9) || q3.abs_diff_eq(-q, 1e-9)) && t3.abs_diff_eq(t, 1e-9));
+    }
+}

@@ -2,7 +2,10 @@
 //! reference `Multivector` (run-time bitmask products written independently of the macro):
 //! the same numbers to 1e-12 in f64.
 
-use cga_core::{cga, Circle, Line, Multivector, OriginSphere, Plane, Point, PointPair, Rotor, Sphere, Vector};
+use cga_core::{
+    cga, Circle, Line, Motor, Multivector, OriginSphere, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere,
+    Translator, Vector,
+};
 use cga_tests::{assert_close, Sample};
 use proptest::collection::vec;
 use proptest::test_runner::{Config, TestRunner};
@@ -91,6 +94,9 @@ macro_rules! types_but_scalar {
             circle: Circle<f64> = Circle,
             point_pair: PointPair<f64> = PointPair,
             rotor: Rotor<f64> = Rotor,
+            translator: Translator<f64> = Translator,
+            motor: Motor<f64> = Motor,
+            pseudoscalar: Pseudoscalar<f64> = Pseudoscalar,
             multivector: Multivector<f64> = Multivector
         ]);
     };
@@ -235,6 +241,9 @@ mod normalize {
         circle: Circle<f64> = Circle,
         point_pair: PointPair<f64> = PointPair,
         rotor: Rotor<f64> = Rotor,
+        translator: Translator<f64> = Translator,
+        motor: Motor<f64> = Motor,
+        pseudoscalar: Pseudoscalar<f64> = Pseudoscalar,
         multivector: Multivector<f64> = Multivector
     ]);
 }
@@ -262,7 +271,9 @@ inverse!(
     sphere: Sphere<f64> = Sphere,
     origin_sphere: OriginSphere<f64> = OriginSphere,
     plane: Plane<f64> = Plane,
-    rotor: Rotor<f64> = Rotor
+    rotor: Rotor<f64> = Rotor,
+    translator: Translator<f64> = Translator,
+    pseudoscalar: Pseudoscalar<f64> = Pseudoscalar
 );
 
 mod scalar_functions {
