@@ -8,12 +8,19 @@
 //! tokens ─parse─▶ Block ─expand─▶ Expansion ─optimise─▶ Optimised ─emit─▶ Emitted
 //!   (syn, spans kept)  (outputs as sparse        (one hash-consed     (let-bound scalar Rust,
 //!                       multivectors of exact     graph of factored     its source text and
-//!                       polynomials; every check  coefficients; the     operation count)
-//!                       on the way: `infer`)      operations counted)
+//!                       polynomials, the lets'    coefficients, 1/t     operation count)
+//!                       sums named and reduced    from 1/√t; the
+//!                       through the names; every  operations counted)
+//!                       check on the way: `infer`)
 //! ```
 //!
+//! The symbolic half of the optimiser works while expanding, because its facts are made
+//! there: `expand` names a `let`'s sums, cancels named divisors, numbers values modulo the
+//! algebra (`identity::simpler_equal`) and learns a named null vector's fact; `optimise`
+//! builds and factors the graph of what remains.
+//!
 //! Beside the stages: `errors` (every error of a block, collected with its span), `identity`
-//! (zero tests through named values, by evaluation in a prime field),
+//! (zero tests and value numbering through named values, by evaluation in a prime field),
 //! `functions` (the one table of built-in functions), `infer` (blade sets and the typed-let
 //! checks `expand` calls), and the algebra beneath: `polynomial` (exact symbolic
 //! coefficients and their rewrite facts), `algebra` (the one product engine), `blade` (blade
