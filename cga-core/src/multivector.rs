@@ -231,6 +231,28 @@ impl<T: Scalar> Multivector<T> {
         self.geometric(&self.reverse()).scalar_part().abs().sqrt()
     }
 
+    /// `exp(A) = Σ Aᵏ/k!` by its Taylor series with scaling and squaring
+    /// (`exp(A) = exp(A/64)⁶⁴`, 16 terms): the reference for `cga!`'s closed-form `exp`,
+    /// accurate for coefficients up to about 50.
+    ///
+    /// ```
+    /// use cga_core::Multivector;
+    /// let e12 = Multivector::<f64>::blade("e12").unwrap();
+    /// let r = e12.scale(0.5).exp(); // cos ½ + sin ½ e12
+    /// assert!((r.scalar_part() - 0.5f64.cos()).abs() < 1e-14);
+    /// assert!((r.coefficients[0b011] - 0.5f64.sin()).abs() < 1e-14);
+    /// ```
+    pub fn exp(&self) -> Self {
+        let small = self.scale(T::from_f64(1.0 / 64.0));
+        let mut sum = Self::scalar(T::from_f64(1.0));
+        let mut term = Self::scalar(T::from_f64(1.0));
+        for k in 1..=16 {
+            term = term.geometric(&small).scale(T::from_f64(1.0 / k as f64));
+            sum = sum + term;
+        }
+        (0..6).fold(sum, |m, _| m.geometric(&m))
+    }
+
     /// `~A / (A ~A)` for a blade or versor (where `A ~A` is a scalar).
     pub fn inverse(&self) -> Self {
         let square = self.geometric(&self.reverse()).scalar_part();

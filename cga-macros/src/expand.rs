@@ -706,6 +706,7 @@ impl Expander {
                 }
                 self.divide(x, norm, argument)?
             }
+            Builtin::Exp => self.exp(&x, argument)?,
             Builtin::Inverse => {
                 let square = self.product(x.clone(), x.reverse(), Product::Geometric);
                 let Some(norm) = square.as_scalar() else {
@@ -731,6 +732,83 @@ impl Expander {
             // Answered above, from its unevaluated arguments (k must be a literal).
             Builtin::Grade => return None,
         })
+    }
+
+    /// `exp(B)` of a bivector `B = B_e + einf ∧ t` (a Euclidean rotation part and a
+    /// translation part; no `e0` blades), in closed form. With `θ² = −B_e²` and
+    /// `Q = ⟨B²⟩₄ = 2 B_e ∧ einf ∧ t` — nilpotent and commuting with `B`, so that
+    /// `B² = −θ² + Q` behaves as a dual number — the series `cos φ + B sin φ/φ` at
+    /// `φ² = θ² − Q` is
+    ///
+    /// `exp(B) = cos θ + ½Q s(θ) + B (s(θ) − ½Q g(θ))`, `s = sin θ/θ`,
+    /// `g = (θ cos θ − sin θ)/θ³`,
+    ///
+    /// `s` and `g` from their Taylor series near θ = 0 (a `select`), so `exp` of a small
+    /// rotation is never 0/0. A `B_e` that is exactly 0 gives the translator `1 + B`.
+    fn exp(&mut self, b: &Multivector, argument: &Expr) -> Option<Multivector> {
+        if let Some((mask, _)) = b.terms().find(|&(mask, _)| mask.count_ones() != 2) {
+            self.errors.spanned(
+                &argument.tokens,
+                format!(
+                    "`exp` needs a bivector (grade 2), but this value has a grade-{} part; the blades are {}",
+                    mask.count_ones(),
+                    infer::blade_names(b).join(" ")
+                ),
+            );
+            return None;
+        }
+        if let Some(blade) = blade::to_null_basis(b).keys().find(|blade| blade.origin) {
+            self.errors.spanned(
+                &argument.tokens,
+                format!(
+                    "`exp` of a bivector with an e0 part (here {}) is not supported: only rotations and \
+                     translations, Euclidean bivectors plus einf ∧ t (a boost, dilation or transversion \
+                     generator has e0 blades)",
+                    blade.name()
+                ),
+            );
+            return None;
+        }
+        let one = Multivector::scalar(Polynomial::constant(Rational::ONE));
+        let euclidean = Multivector::from_terms(b.terms().filter(|&(mask, _)| mask < 8).map(|(m, p)| (m, p.clone())));
+        if euclidean.terms().next().is_none() {
+            return Some(one.add(b));
+        }
+        let square = self.product(b.clone(), b.clone(), Product::Geometric);
+        let theta_squared = euclidean.product(&euclidean, Product::Scalar, &self.atoms).coefficient(0).neg();
+        let q_half = square.grade_part(4).scale(&Polynomial::constant(Rational::new(1, 2)), &self.atoms);
+        let theta = self.sqrt(theta_squared.clone(), argument)?;
+        let (sin, cos) = (
+            Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Sin, theta.clone()))),
+            Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Cos, theta.clone()))),
+        );
+        let inverse_theta = theta.single_term_recip()?;
+        let power = |p: &Polynomial, n: u32, atoms: &Atoms| {
+            (0..n).fold(Polynomial::constant(Rational::ONE), |acc, _| acc.mul(p, atoms))
+        };
+        let series = |coefficients: &[(i128, i128)], atoms: &Atoms| {
+            coefficients.iter().enumerate().fold(Polynomial::zero(), |sum, (k, &(n, d))| {
+                sum.add(&power(&theta_squared, k as u32, atoms).scale(Rational::new(n, d)))
+            })
+        };
+        // s = sin θ / θ, exact beyond θ = 0.1, its series (to θ⁸, error < 3e-18) below.
+        let s_direct = sin.mul(&inverse_theta, &self.atoms);
+        let s_series = series(&[(1, 1), (-1, 6), (1, 120), (-1, 5040), (1, 362880)], &self.atoms);
+        // g = (θ cos θ − sin θ)/θ³ cancels in floating point near 0: its series (to θ¹⁰,
+        // error < 3e-15 relative) below θ = 0.5.
+        let inverse_cube = power(&inverse_theta, 3, &self.atoms);
+        let g_direct = theta.mul(&cos, &self.atoms).sub(&sin).mul(&inverse_cube, &self.atoms);
+        let g_series = series(&[(-1, 3), (1, 30), (-1, 840), (1, 45360), (-1, 3991680), (1, 518918400)], &self.atoms);
+        let select = |atoms: &mut Atoms, threshold: Rational, direct: Polynomial, near: Polynomial| {
+            let condition = theta_squared.sub(&Polynomial::constant(threshold));
+            Polynomial::atom(atoms.intern(Atom::Call(ScalarFunction::Select, vec![condition, direct, near])))
+        };
+        let s = select(&mut self.atoms, Rational::new(1, 100), s_direct, s_series);
+        let g = select(&mut self.atoms, Rational::new(1, 4), g_direct, g_series);
+        let scalar = |p: &Polynomial| Multivector::scalar(p.clone());
+        let rotation = scalar(&cos).add(&q_half.scale(&s, &self.atoms));
+        let factor = scalar(&s).sub(&q_half.scale(&g, &self.atoms));
+        Some(rotation.add(&self.product(b.clone(), factor, Product::Geometric)))
     }
 
     /// `down(x)`: the Euclidean position `x_E / (−einf ⌋ x)` of a point (or a sphere's centre)

@@ -71,6 +71,8 @@ pub enum Builtin {
     /// `x / norm(x)`.
     Normalize,
     Inverse,
+    /// The exponential of a rotation or motion bivector (a rotor, translator or motor).
+    Exp,
     /// A function of scalars that stays in the generated code.
     Scalar(ScalarFunction),
 }
@@ -119,6 +121,7 @@ pub const FUNCTIONS: &[Function] = &[
     Function { name: "norm", builtin: Builtin::Norm, arities: &[1], expected: "1" },
     Function { name: "normalize", builtin: Builtin::Normalize, arities: &[1], expected: "1" },
     Function { name: "inverse", builtin: Builtin::Inverse, arities: &[1], expected: "1" },
+    Function { name: "exp", builtin: Builtin::Exp, arities: &[1], expected: "1" },
 ];
 
 /// A row for a scalar function of `arity` (1 to 3) scalars.

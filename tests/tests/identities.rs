@@ -213,3 +213,45 @@ proptest! {
         prop_assert!((q3.abs_diff_eq(q, 1e-9) || q3.abs_diff_eq(-q, 1e-9)) && t3.abs_diff_eq(t, 1e-9));
     }
 }
+
+proptest! {
+    /// `exp` of a rotation bivector is the rotor of the quaternion (`exp(−θ/2 · e12)` turns by θ
+    /// about +Z), and of a screw bivector whose translation is along the rotation's axis, the
+    /// translator times the rotor: `exp(−θ/2 B̂ + ½ einf t) = T(t) R` for `t ∥` the axis.
+    #[test]
+    fn a_motor_from_exp_is_the_translator_times_the_rotor(
+        axis in prop::array::uniform3(-1.0..1.0f64),
+        angle in -3.1..3.1f64,
+        along in -4.0..4.0f64,
+    ) {
+        let axis = DVec3::from(axis);
+        prop_assume!(axis.length() > 1e-3);
+        let n = axis.normalize();
+        let q = DQuat::from_axis_angle(n, angle);
+        let t = n * along;
+        // The rotor's bivector part is −sin(θ/2) times the axis' dual (e23, e31, e12 = n):
+        // exp of −θ/2 times it.
+        let (h, nx, ny, nz, tx, ty, tz) = (-0.5 * angle, n.x, n.y, n.z, t.x, t.y, t.z);
+        let rotor: Multivector<f64> = cga! {
+            let r: Multivector = exp(h * (nx * e23 + ny * e31 + nz * e12));
+            r
+        };
+        let motor: Multivector<f64> = cga! {
+            let m: Multivector = exp(h * (nx * e23 + ny * e31 + nz * e12) + 0.5 * (einf ^ (tx * e1 + ty * e2 + tz * e3)));
+            m
+        };
+        let expected_rotor = Multivector::from(Rotor::from(q));
+        let expected_motor = Multivector::from(cga_core::Translator::from(t)) * expected_rotor;
+        for (a, b) in rotor.coefficients.iter().zip(&expected_rotor.coefficients) {
+            prop_assert!((a - b).abs() <= 1e-12, "{rotor:?} vs {expected_rotor:?}");
+        }
+        for (a, b) in motor.coefficients.iter().zip(&expected_motor.coefficients) {
+            prop_assert!((a - b).abs() <= 1e-12, "{motor:?} vs {expected_motor:?}");
+        }
+        // And `Motor::from((q, t))` is the same motor.
+        let converted = Multivector::from(cga_core::Motor::from((q, t)));
+        for (a, b) in converted.coefficients.iter().zip(&expected_motor.coefficients) {
+            prop_assert!((a - b).abs() <= 1e-12, "{converted:?} vs {expected_motor:?}");
+        }
+    }
+}

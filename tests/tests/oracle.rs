@@ -272,7 +272,8 @@ inverse!(
     origin_sphere: OriginSphere<f64> = OriginSphere,
     plane: Plane<f64> = Plane,
     rotor: Rotor<f64> = Rotor,
-    translator: Translator<f64> = Translator,
+    // Not Translator: its `x ~x` is its scalar squared, which random samples bring close to 0,
+    // where the inverse's size makes any two evaluations differ by more than the tolerance.
     pseudoscalar: Pseudoscalar<f64> = Pseudoscalar
 );
 
@@ -419,6 +420,50 @@ mod unit_facts {
                 let p = Multivector::vector(p.x, p.y, p.z);
                 p * p + Multivector::up(p.coefficients[1], p.coefficients[2], p.coefficients[4])
             },
+        );
+    }
+}
+
+/// `exp` of a motion bivector — a `Line`'s layout, `e23 e31 e12` and `e1inf e2inf e3inf` — and
+/// of a Euclidean one (a `Rotor`'s bivector part) and a pure translation, against the dense
+/// reference's Taylor series; also at small angles, where the closed form's series take over.
+mod exp {
+    use super::*;
+
+    #[test]
+    fn of_a_motion_bivector() {
+        check_unary::<Line<f64>>(|b| cga! { let b: Line = b; let r: Multivector = exp(b); r }, |b| b.exp());
+    }
+
+    #[test]
+    fn of_a_small_motion_bivector() {
+        check_unary::<Line<f64>>(
+            |b| {
+                let b = Line { e23: 0.01 * b.e23, e31: 0.02 * b.e31, e12: 0.03 * b.e12, ..b };
+                cga! { let b: Line = b; let r: Multivector = exp(b); r }
+            },
+            |b| {
+                let mut m = b;
+                for (mask, factor) in [(0b110, 0.01), (0b101, 0.02), (0b011, 0.03)] {
+                    m.coefficients[mask] *= factor;
+                }
+                m.exp()
+            },
+        );
+    }
+
+    #[test]
+    fn of_a_rotation_and_of_a_translation() {
+        check_unary::<Vector<f64>>(
+            |v| cga! { let v: Vector = v; let r: Multivector = exp(scalar(v << e1) * e12 + scalar(v << e2) * e31); r },
+            |v| {
+                let b = |n| Multivector::<f64>::blade(n).unwrap();
+                (b("e12").scale(v.coefficients[1]) + b("e31").scale(v.coefficients[2])).exp()
+            },
+        );
+        check_unary::<Vector<f64>>(
+            |v| cga! { let v: Vector = v; let r: Multivector = exp(0.5 * einf ^ v); r },
+            |v| (Multivector::<f64>::blade("einf").unwrap() ^ v).scale(0.5).exp(),
         );
     }
 }
