@@ -32,6 +32,8 @@ pub trait Scalar:
     fn sin(self) -> Self;
     /// The cosine (radians).
     fn cos(self) -> Self;
+    /// The angle of the point `(x, self)`, in `[−π, π]` (Rust's `self.atan2(x)`).
+    fn atan2(self, x: Self) -> Self;
     /// The larger of two values (the other one if either is NaN, as `f64::max`).
     fn max(self, other: Self) -> Self;
     /// The smaller of two values (the other one if either is NaN, as `f64::min`).
@@ -66,6 +68,10 @@ macro_rules! float_scalar {
             #[inline(always)]
             fn cos(self) -> Self {
                 <$t>::cos(self)
+            }
+            #[inline(always)]
+            fn atan2(self, x: Self) -> Self {
+                <$t>::atan2(self, x)
             }
             #[inline(always)]
             fn max(self, other: Self) -> Self {
@@ -124,6 +130,10 @@ macro_rules! wide_scalar {
             #[inline(always)]
             fn cos(self) -> Self {
                 self.sin_cos().1
+            }
+            #[inline(always)]
+            fn atan2(self, x: Self) -> Self {
+                wide::$lanes::atan2(self, x)
             }
             #[inline(always)]
             fn max(self, other: Self) -> Self {

@@ -694,6 +694,18 @@ impl Expander {
                     (false, _) => Polynomial::atom(self.atoms.intern(Atom::call(trigonometric, s))),
                 })
             }
+            Builtin::Scalar(ScalarFunction::Atan2) => {
+                let y = self.scalar_argument(&x, "`atan2`", argument)?;
+                let x = self.scalar_argument(&values[1], "`atan2`", &arguments[1])?;
+                Multivector::scalar(
+                    if y.is_zero() && x.as_constant().is_some_and(|c| !c.is_negative() && !c.is_zero()) {
+                        Polynomial::zero()
+                    } else {
+                        Polynomial::atom(self.atoms.intern(Atom::Call(ScalarFunction::Atan2, vec![y, x])))
+                    },
+                )
+            }
+            Builtin::Log => self.log(&x, argument)?,
             Builtin::Norm => Multivector::scalar(self.norm(&x, argument)?),
             Builtin::Normalize => {
                 let norm = self.norm(&x, argument)?;
@@ -778,37 +790,101 @@ impl Expander {
         let theta_squared = euclidean.product(&euclidean, Product::Scalar, &self.atoms).coefficient(0).neg();
         let q_half = square.grade_part(4).scale(&Polynomial::constant(Rational::new(1, 2)), &self.atoms);
         let theta = self.sqrt(theta_squared.clone(), argument)?;
-        let (sin, cos) = (
-            Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Sin, theta.clone()))),
-            Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Cos, theta.clone()))),
-        );
-        let inverse_theta = theta.single_term_recip()?;
-        let power = |p: &Polynomial, n: u32, atoms: &Atoms| {
-            (0..n).fold(Polynomial::constant(Rational::ONE), |acc, _| acc.mul(p, atoms))
-        };
-        let series = |coefficients: &[(i128, i128)], atoms: &Atoms| {
-            coefficients.iter().enumerate().fold(Polynomial::zero(), |sum, (k, &(n, d))| {
-                sum.add(&power(&theta_squared, k as u32, atoms).scale(Rational::new(n, d)))
-            })
-        };
-        // s = sin θ / θ, exact beyond θ = 0.1, its series (to θ⁸, error < 3e-18) below.
-        let s_direct = sin.mul(&inverse_theta, &self.atoms);
-        let s_series = series(&[(1, 1), (-1, 6), (1, 120), (-1, 5040), (1, 362880)], &self.atoms);
-        // g = (θ cos θ − sin θ)/θ³ cancels in floating point near 0: its series (to θ¹⁰,
-        // error < 3e-15 relative) below θ = 0.5.
-        let inverse_cube = power(&inverse_theta, 3, &self.atoms);
-        let g_direct = theta.mul(&cos, &self.atoms).sub(&sin).mul(&inverse_cube, &self.atoms);
-        let g_series = series(&[(-1, 3), (1, 30), (-1, 840), (1, 45360), (-1, 3991680), (1, 518918400)], &self.atoms);
-        let select = |atoms: &mut Atoms, threshold: Rational, direct: Polynomial, near: Polynomial| {
-            let condition = theta_squared.sub(&Polynomial::constant(threshold));
-            Polynomial::atom(atoms.intern(Atom::Call(ScalarFunction::Select, vec![condition, direct, near])))
-        };
-        let s = select(&mut self.atoms, Rational::new(1, 100), s_direct, s_series);
-        let g = select(&mut self.atoms, Rational::new(1, 4), g_direct, g_series);
+        let cos = Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Cos, theta.clone())));
+        let (s, g) = self.sinc_and_g(&theta, &theta_squared, None);
         let scalar = |p: &Polynomial| Multivector::scalar(p.clone());
         let rotation = scalar(&cos).add(&q_half.scale(&s, &self.atoms));
         let factor = scalar(&s).sub(&q_half.scale(&g, &self.atoms));
         Some(rotation.add(&self.product(b.clone(), factor, Product::Geometric)))
+    }
+
+    /// `s = sin θ/θ` and `g = (θ cos θ − sin θ)/θ³` of the atom `θ` (and its square), each
+    /// a `select` between the formula and its Taylor series near 0: `s` below θ = 0.1 (to θ⁸,
+    /// error < 3e-18), `g` below θ = 0.5 (to θ¹⁰, error < 3e-15 relative), where the formula
+    /// cancels in floating point. `sin θ` may be given (the logarithm knows it).
+    fn sinc_and_g(
+        &mut self,
+        theta: &Polynomial,
+        theta_squared: &Polynomial,
+        sin: Option<&Polynomial>,
+    ) -> (Polynomial, Polynomial) {
+        let sin = match sin {
+            Some(sin) => sin.clone(),
+            None => Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Sin, theta.clone()))),
+        };
+        let cos = Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Cos, theta.clone())));
+        let atoms = &self.atoms;
+        let inverse_theta = theta.single_term_recip().unwrap_or_default();
+        let power =
+            |p: &Polynomial, n: u32| (0..n).fold(Polynomial::constant(Rational::ONE), |acc, _| acc.mul(p, atoms));
+        let series = |coefficients: &[(i128, i128)]| {
+            coefficients.iter().enumerate().fold(Polynomial::zero(), |sum, (k, &(n, d))| {
+                sum.add(&power(theta_squared, k as u32).scale(Rational::new(n, d)))
+            })
+        };
+        let s_direct = sin.mul(&inverse_theta, atoms);
+        let s_series = series(&[(1, 1), (-1, 6), (1, 120), (-1, 5040), (1, 362880)]);
+        let g_direct = theta.mul(&cos, atoms).sub(&sin).mul(&power(&inverse_theta, 3), atoms);
+        let g_series = series(&[(-1, 3), (1, 30), (-1, 840), (1, 45360), (-1, 3991680), (1, 518918400)]);
+        let mut select = |threshold: Rational, direct: Polynomial, near: Polynomial| {
+            let condition = theta_squared.sub(&Polynomial::constant(threshold));
+            Polynomial::atom(self.atoms.intern(Atom::Call(ScalarFunction::Select, vec![condition, direct, near])))
+        };
+        let s = select(Rational::new(1, 100), s_direct, s_series);
+        let g = select(Rational::new(1, 4), g_direct, g_series);
+        (s, g)
+    }
+
+    /// `log(m)` of a unit motor `m` (a rotor, a translator, or their product), the inverse of
+    /// [`Self::exp`] on its principal branch (the rotation's angle in [0, π], `m` taken with
+    /// a non-negative scalar part): from `m = cos θ + ½Q s + B (s − ½Q g)`, the Euclidean part
+    /// is `s B_e` with `s θ = sin θ = |s B_e|`, so `θ = atan2(|⟨m⟩₂ₑ|, ⟨m⟩₀)`, `B_e = ⟨m⟩₂ₑ / s`,
+    /// `Q = 2⟨m⟩₄ / s`, and the translation part `einf ∧ t = (⟨m⟩₂ − ⟨m⟩₂ₑ + ½ g ⟨Q B_e⟩₂) / s`.
+    fn log(&mut self, m: &Multivector, argument: &Expr) -> Option<Multivector> {
+        let motor = types::named_type("Motor")?;
+        if let Err(message) = infer::check_fits(motor, m, &self.atoms) {
+            self.errors.spanned(
+                &argument.tokens,
+                format!("`log` needs a motor (a rotor, translator or their product): {message}"),
+            );
+            return None;
+        }
+        // The principal branch: the same motion with w ≥ 0.
+        let w = m.coefficient(0);
+        let m = if w.as_constant().is_some_and(|c| !c.is_negative()) {
+            m.clone()
+        } else {
+            m.map(|_, c| {
+                Polynomial::atom(
+                    self.atoms.intern(Atom::Call(ScalarFunction::Select, vec![w.clone(), c.clone(), c.neg()])),
+                )
+            })
+        };
+        let w = m.coefficient(0);
+        let rotation = Multivector::from_terms(
+            m.terms().filter(|&(mask, _)| mask < 8 && mask.count_ones() == 2).map(|(k, p)| (k, p.clone())),
+        );
+        let translation = m.grade_part(2).sub(&rotation);
+        if rotation.terms().next().is_none() {
+            // A translator w (1 + ½ einf t): its log is ½ einf t.
+            let inverse_w = match w.single_term_recip() {
+                Some(inverse) => inverse,
+                None => return self.divide(translation, w, argument),
+            };
+            return Some(translation.scale(&inverse_w, &self.atoms));
+        }
+        let sin_squared = rotation.product(&rotation, Product::Scalar, &self.atoms).coefficient(0).neg();
+        let sin = self.sqrt(sin_squared, argument)?;
+        let theta = Polynomial::atom(self.atoms.intern(Atom::Call(ScalarFunction::Atan2, vec![sin.clone(), w])));
+        let theta_squared = theta.mul(&theta, &self.atoms);
+        let (s, g) = self.sinc_and_g(&theta, &theta_squared, Some(&sin));
+        let inverse_s = s.single_term_recip()?;
+        let euclidean = rotation.scale(&inverse_s, &self.atoms);
+        let q_half = m.grade_part(4).scale(&inverse_s, &self.atoms);
+        let correction =
+            self.product(q_half, euclidean.clone(), Product::Geometric).grade_part(2).scale(&g, &self.atoms);
+        let moving = translation.add(&correction).scale(&inverse_s, &self.atoms);
+        Some(euclidean.add(&moving))
     }
 
     /// `down(x)`: the Euclidean position `x_E / (−einf ⌋ x)` of a point (or a sphere's centre)

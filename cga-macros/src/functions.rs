@@ -13,6 +13,8 @@ pub enum ScalarFunction {
     Signum,
     Sin,
     Cos,
+    /// `atan2(y, x)`: the angle of `(x, y)`.
+    Atan2,
     Max,
     Min,
     /// `select(c, a, b)`: `a` where `c ≥ 0`, else `b`.
@@ -37,6 +39,7 @@ impl ScalarFunction {
             ScalarFunction::Signum => "signum",
             ScalarFunction::Sin => "sin",
             ScalarFunction::Cos => "cos",
+            ScalarFunction::Atan2 => "atan2",
             ScalarFunction::Max => "max",
             ScalarFunction::Min => "min",
             ScalarFunction::Select => "select",
@@ -47,7 +50,7 @@ impl ScalarFunction {
     pub fn cost(self) -> Cost {
         match self {
             ScalarFunction::Sqrt => Cost::SquareRoot,
-            ScalarFunction::Sin | ScalarFunction::Cos => Cost::Trigonometric,
+            ScalarFunction::Sin | ScalarFunction::Cos | ScalarFunction::Atan2 => Cost::Trigonometric,
             ScalarFunction::Abs | ScalarFunction::Signum => Cost::Sign,
             ScalarFunction::Max | ScalarFunction::Min | ScalarFunction::Select => Cost::Comparison,
         }
@@ -73,6 +76,8 @@ pub enum Builtin {
     Inverse,
     /// The exponential of a rotation or motion bivector (a rotor, translator or motor).
     Exp,
+    /// The logarithm of a unit motor (rotor, translator), the inverse of `Exp`.
+    Log,
     /// A function of scalars that stays in the generated code.
     Scalar(ScalarFunction),
 }
@@ -115,6 +120,7 @@ pub const FUNCTIONS: &[Function] = &[
     scalar("signum", ScalarFunction::Signum, 1),
     scalar("sin", ScalarFunction::Sin, 1),
     scalar("cos", ScalarFunction::Cos, 1),
+    scalar("atan2", ScalarFunction::Atan2, 2),
     scalar("max", ScalarFunction::Max, 2),
     scalar("min", ScalarFunction::Min, 2),
     scalar("select", ScalarFunction::Select, 3),
@@ -122,6 +128,7 @@ pub const FUNCTIONS: &[Function] = &[
     Function { name: "normalize", builtin: Builtin::Normalize, arities: &[1], expected: "1" },
     Function { name: "inverse", builtin: Builtin::Inverse, arities: &[1], expected: "1" },
     Function { name: "exp", builtin: Builtin::Exp, arities: &[1], expected: "1" },
+    Function { name: "log", builtin: Builtin::Log, arities: &[1], expected: "1" },
 ];
 
 /// A row for a scalar function of `arity` (1 to 3) scalars.

@@ -581,7 +581,10 @@ impl Atoms {
                 one.add(&cos_double).scale(half)
             }),
             Atom::Input { .. }
-            | Atom::Call(ScalarFunction::Max | ScalarFunction::Min | ScalarFunction::Select, _)
+            | Atom::Call(
+                ScalarFunction::Max | ScalarFunction::Min | ScalarFunction::Select | ScalarFunction::Atan2,
+                _,
+            )
             | Atom::Cut(_) => None,
         };
         let id = self.definitions.len() as AtomId;

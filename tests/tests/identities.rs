@@ -255,3 +255,53 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    /// `log` inverts `exp`: `exp(log(m)) = m` for unit motors of every rotation angle and
+    /// translation, and `log(exp(B)) = B` on the principal branch (|B_e| < π/2: turns below π).
+    #[test]
+    fn log_inverts_exp(
+        axis in prop::array::uniform3(-1.0..1.0f64),
+        angle in -3.1..3.1f64,
+        t in prop::array::uniform3(-4.0..4.0f64),
+        b in prop::array::uniform3(-0.9..0.9f64),
+        moment in prop::array::uniform3(-3.0..3.0f64),
+    ) {
+        let axis = DVec3::from(axis);
+        prop_assume!(axis.length() > 1e-3);
+        let motor = cga_core::Motor::from((DQuat::from_axis_angle(axis.normalize(), angle), DVec3::from(t)));
+        let round_trip: Multivector<f64> = cga! { let m: Motor = motor; let r: Multivector = exp(log(m)); r };
+        let expected = Multivector::from(motor);
+        // exp(log(m)) is m or −m (the same motion; log takes the branch with w ≥ 0).
+        let sign = if expected.coefficients[0] < 0.0 { -1.0 } else { 1.0 };
+        for (a, e) in round_trip.coefficients.iter().zip(&expected.coefficients) {
+            prop_assert!((a - sign * e).abs() <= 1e-10, "{round_trip:?} vs {expected:?}");
+        }
+        let [b23, b31, b12] = b;
+        let [m1, m2, m3] = moment;
+        let bivector = cga_core::Line::new(b23, b31, b12, m1, m2, m3);
+        let back: cga_core::Line<f64> = cga! { let b: Line = bivector; let l: Line = log(exp(b)); l };
+        let (x, y) = (Multivector::from(back), Multivector::from(bivector));
+        for (a, e) in x.coefficients.iter().zip(&y.coefficients) {
+            prop_assert!((a - e).abs() <= 1e-10, "{x:?} vs {y:?}");
+        }
+    }
+}
+
+#[test]
+fn log_of_a_rotor_and_of_a_translator() {
+    let q = DQuat::from_rotation_z(1.2);
+    let r = Rotor::from(q);
+    let b: Multivector<f64> = cga! { let r: Rotor = r; let b: Multivector = log(r); b };
+    // log of the rotor turning by 1.2 about +Z is −0.6 e12.
+    assert!(
+        (b.coefficients[0b011] + 0.6).abs() < 1e-14
+            && b.coefficients.iter().map(|c| c.abs()).sum::<f64>() < 0.6 + 1e-14
+    );
+    let t = cga_core::Translator::from(DVec3::new(1.0, -2.0, 0.5));
+    let b: Multivector<f64> = cga! { let t: Translator = t; let b: Multivector = log(t); b };
+    let expected = (Multivector::<f64>::blade("einf").unwrap() ^ Multivector::vector(1.0, -2.0, 0.5)).scale(0.5);
+    for (a, e) in b.coefficients.iter().zip(&expected.coefficients) {
+        assert!((a - e).abs() < 1e-15, "{b:?} vs {expected:?}");
+    }
+}

@@ -55,6 +55,9 @@ impl Scalar for Wide {
     fn cos(self) -> Self {
         Wide(self.0.cos())
     }
+    fn atan2(self, x: Self) -> Self {
+        Wide(self.0.atan2(x.0))
+    }
     fn max(self, other: Self) -> Self {
         if self.0 < other.0 {
             other

@@ -179,6 +179,11 @@ macro_rules! avx_lanes {
             fn cos(self) -> Self {
                 super::Lanes::sin_cos(self).1
             }
+            /// Lane by lane through arrays (the kernel does not call it).
+            fn atan2(self, x: Self) -> Self {
+                let (y, x): ([$t; $count], [$t; $count]) = (bytemuck::cast(self.0), bytemuck::cast(x.0));
+                $Lanes(bytemuck::cast(core::array::from_fn::<$t, $count, _>(|i| y[i].atan2(x[i]))))
+            }
             #[inline(always)]
             fn max(self, other: Self) -> Self {
                 // SAFETY: see the module documentation.
