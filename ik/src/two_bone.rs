@@ -100,6 +100,12 @@ macro_rules! two_bone {
             /// fold are the arm kernel's limits.
             pub fn solve(&self) -> Result<$Correction, IkError> {
                 self.validate()?;
+                self.solve_validated()
+            }
+
+            /// [`Self::solve`] for a job [`Self::validate`] accepted.
+            #[inline]
+            fn solve_validated(&self) -> Result<$Correction, IkError> {
                 if self.weight <= 0.0 {
                     return Ok($Correction { start: $Quat::IDENTITY, mid: $Quat::IDENTITY, reached: false });
                 }
@@ -201,8 +207,9 @@ macro_rules! two_bone {
                 if let Some((index, error)) = jobs.iter().enumerate().find_map(|(i, job)| job.validate().err().map(|e| (i, e))) {
                     return Err(BatchError { index, error });
                 }
+                // Each job checked once, above.
                 for (index, (job, out)) in jobs.iter().zip(corrections.iter_mut()).enumerate() {
-                    *out = job.solve().map_err(|error| BatchError { index, error })?;
+                    *out = job.solve_validated().map_err(|error| BatchError { index, error })?;
                 }
                 Ok(())
             }
