@@ -115,21 +115,22 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
         choices: Vec::new(),
     };
     // How often each name is read after its `let` (a later `let` of the same name starts anew).
-    let mut uses: Vec<usize> = Vec::new();
-    for (i, statement) in block.statements.iter().enumerate() {
-        let name = statement.name.to_string();
-        let mut count = 0;
-        for later in &block.statements[i + 1..] {
-            count += reads(&later.value, &name);
-            if later.name == statement.name {
-                break;
+    let uses: Vec<usize> = block
+        .statements
+        .iter()
+        .enumerate()
+        .map(|(i, statement)| {
+            let name = statement.name.to_string();
+            let mut count = 0;
+            for later in &block.statements[i + 1..] {
+                count += reads(&later.value, &name);
+                if later.name == statement.name {
+                    return count;
+                }
             }
-        }
-        if block.statements[i + 1..].iter().all(|later| later.name != statement.name) {
-            count += block.tail.iter().map(|t| reads(t, &name)).sum::<usize>();
-        }
-        uses.push(count);
-    }
+            count + block.tail.iter().map(|t| reads(t, &name)).sum::<usize>()
+        })
+        .collect();
     for (statement, &uses) in block.statements.iter().zip(&uses) {
         let name = statement.name.to_string();
         if !matches!(blade::lookup(&name), Lookup::NotABlade) {
@@ -278,11 +279,11 @@ impl Expander {
             }
             ExprKind::Call(name, arguments) => self.call(name, arguments, expr)?,
         };
-        // Coefficients that are 0 only through a named temporary's definition are dropped, so
-        // the checks and the code see the exact blade set through names too.
-        // Named divisors cancel against the sums they divide first, so the zero test and the
-        // later products see the reduced coefficient.
-        let value = self.cancelling_names(value);
+        // Names whose definitions cancel (or divide away) are expanded back, named divisors
+        // cancel against the sums they divide, and then coefficients that are 0 only through a
+        // named temporary's definition are dropped: the checks and the code see the reduced
+        // coefficients and the exact blade set through names too.
+        let value = self.cancelling_names(self.divided_names(value));
         let value = value.map(|_, p| {
             let p = p.cancel_named_divisors(&self.atoms);
             if identity::is_zero(&p, &self.atoms) {
@@ -490,7 +491,6 @@ impl Expander {
             },
             _ => None,
         };
-        let value = self.divided_names(value);
         value.map(|_, p| {
             if p.terms().filter(|(m, _)| definition(m).is_some()).count() < 2 {
                 return p.clone();

@@ -24,6 +24,10 @@
 //! taken for 0 with probability at most `(D / q)^POINTS` (Schwartz–Zippel, independent
 //! points): for `D < 2²⁰`, below `2⁻¹²⁰`; one that is 0 for one root's sign only, with
 //! probability `2^-ROOTED_POINTS` = 2⁻⁶⁴ — both under the 2⁻⁶⁰ per decision the design asks.
+//! A known gap: the 2⁻⁶⁴ is for a dependence on one root's sign. A coefficient that is 0 for
+//! every combination of k roots' signs but one can pass with probability up to
+//! (1 − 2⁻ᵏ)⁶⁴; that needs radicands that are products of each other's squares (`√(x²)`
+//! beside `x`), which the bound does not exclude.
 //! The points come from a fixed seed, so builds are reproducible; they are chosen
 //! independently of any block. A coefficient whose evaluation divides by 0 (or overflowed
 //! exact arithmetic), or that meets too many points off the variety, is reported as not

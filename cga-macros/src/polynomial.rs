@@ -609,7 +609,7 @@ impl Atoms {
 
     /// Whether `id` has a square fact.
     pub fn has_square_fact(&self, id: AtomId) -> bool {
-        matches!(self.square.get(id as usize), Some(Some(_)))
+        self.square_fact(id).is_some()
     }
 
     /// Declares `atom² = value` for products formed from now on. `value` must not mention
