@@ -6,7 +6,7 @@
 
 use std::hint::black_box;
 
-use cga_core::{cga, Circle, Multivector, Rotor, Sphere, Vector};
+use cga_core::{cga, DualCircle, DualSphere, Multivector, Rotor, Vector};
 use clifford::signature::Conformal3;
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -16,8 +16,8 @@ fn dense(x: impl Into<Multivector<f64>>) -> clifford::algebra::Multivector<f64, 
 }
 
 fn products(c: &mut Criterion) {
-    let s1 = Sphere::new(0.3f64, -1.2, 0.8, 0.4);
-    let s2 = Sphere::new(1.0f64, 0.5, -0.2, -0.7);
+    let s1 = DualSphere::new(0.3f64, -1.2, 0.8, 0.4);
+    let s2 = DualSphere::new(1.0f64, 0.5, -0.2, -0.7);
     let r = Rotor::new(0.8f64, 0.36, -0.48, 0.0);
     let v = Vector::new(1.0f64, 2.0, 3.0);
     let (m1, m2, mr, mv) = (dense(s1), dense(s2), dense(r), dense(v));
@@ -25,7 +25,8 @@ fn products(c: &mut Criterion) {
     group.bench_function("sphere ^ sphere / cga", |b| {
         b.iter(|| {
             let (s1, s2) = (black_box(s1), black_box(s2));
-            let circle: Circle<f64> = cga! { let a: Sphere = s1; let b: Sphere = s2; let c: Circle = a ^ b; c };
+            let circle: DualCircle<f64> =
+                cga! { let a: DualSphere = s1; let b: DualSphere = s2; let c: DualCircle = a ^ b; c };
             circle
         })
     });
@@ -51,7 +52,7 @@ fn products(c: &mut Criterion) {
     group.bench_function("sphere << sphere / cga", |b| {
         b.iter(|| {
             let (s1, s2) = (black_box(s1), black_box(s2));
-            let inner: f64 = cga! { let a: Sphere = s1; let b: Sphere = s2; a << b };
+            let inner: f64 = cga! { let a: DualSphere = s1; let b: DualSphere = s2; a << b };
             inner
         })
     });

@@ -5,24 +5,24 @@
 //!
 //! Run with `cargo run --release --example elbow_point`.
 
-use cga_core::{cga_fn, Circle, Vector};
+use cga_core::{cga_fn, DualCircle, Vector};
 use glam::DVec3;
 
 cga_fn! {
     /// The elbow point and the elbow circle for a wrist target, arm lengths and swivel angle.
-    fn elbow_point<T: Scalar>(pwx: T, pwy: T, pwz: T, l1: T, l2: T, swivel: T) -> (Vector<T>, Circle<T>) {
+    fn elbow_point<T: Scalar>(pwx: T, pwy: T, pwz: T, l1: T, l2: T, swivel: T) -> (Vector<T>, DualCircle<T>) {
         let pw = up(pwx, pwy, pwz);
         // The spheres about the wrist and about the shoulder (at the origin) meet in a circle.
-        let s1: Sphere = pw - 0.5 * l2 * l2 * einf;
-        let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;
-        let c_e: Circle = s1 ^ s2;
+        let s1: DualSphere = pw - 0.5 * l2 * l2 * einf;
+        let s2: DualOriginSphere = e0 - 0.5 * l1 * l1 * einf;
+        let c_e: DualCircle = s1 ^ s2;
         // The line shoulder → wrist, and the reference plane through it and +Z.
-        let l_sw: Line = dual(e0 ^ pw ^ einf);
+        let l_sw: DualLine = dual(e0 ^ pw ^ einf);
         let pe2 = up(0.0, 0.0, 1.0);
-        let pi_reference: Plane = dual(pe2 ^ pw ^ e0 ^ einf);
+        let pi_reference: DualPlane = dual(pe2 ^ pw ^ e0 ^ einf);
         // Swivel the plane about the line: the rotor is the normalised line as a quaternion.
         let q_swivel: Rotor = cos(0.5 * swivel) + sin(0.5 * swivel) * l_sw / norm(l_sw);
-        let pi_swivel: Plane = q_swivel * pi_reference * reverse(q_swivel);
+        let pi_swivel: DualPlane = q_swivel * pi_reference * reverse(q_swivel);
         // The plane cuts the circle in a point pair; split it and keep one point.
         let pp: PointPair = dual(c_e ^ pi_swivel);
         let einf_pp = einf << pp;

@@ -3,18 +3,18 @@
 //! Write an algorithm in GA notation inside [`cga!`]; at compile time the macro infers which
 //! blades every sub-expression can have, rejects grade mistakes with an error on the faulty
 //! expression, cancels zero terms exactly and expands the whole block to straight-line
-//! scalar arithmetic. The results are the typed blades of this crate ([`Sphere`],
-//! [`Circle`], [`Line`], [`Rotor`], …), which convert to `glam` types.
+//! scalar arithmetic. The results are the typed blades of this crate ([`DualSphere`],
+//! [`DualCircle`], [`DualLine`], [`Rotor`], …), which convert to `glam` types.
 //!
 //! ```
-//! use cga_core::{cga, Circle};
+//! use cga_core::{cga, DualCircle};
 //!
 //! let (x, y, z, l1, l2) = (1.1f32, 1.1, 1.1, 1.4, 1.3);
-//! let c: Circle<f32> = cga! {
+//! let c: DualCircle<f32> = cga! {
 //!     let pw = up(x, y, z);
 //!     let s1 = pw - 0.5 * l2 * l2 * einf;   // sphere about the wrist
 //!     let s2 = e0 - 0.5 * l1 * l1 * einf;   // sphere about the shoulder
-//!     let c_e: Circle = s1 ^ s2;            // typed let: checked at compile time
+//!     let c_e: DualCircle = s1 ^ s2;            // typed let: checked at compile time
 //!     c_e
 //! };
 //! // The paper's Maple result: C_e has 0.5·(|pw|² + L1² − L2²) on e45, i.e. −… on e0inf.
@@ -40,7 +40,8 @@ mod scalar;
 pub use expansion::{Expansion, OperationCount};
 pub use multivector::Multivector;
 pub use named::{
-    Circle, Line, Motor, NamedType, OriginSphere, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere, Translator,
+    Circle, ConformalVector, DualCircle, DualFlatPoint, DualLine, DualOriginSphere, DualPlane, DualPointPair,
+    DualSphere, FlatPoint, Line, Motor, NamedType, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere, Translator,
     Vector,
 };
 pub use scalar::Scalar;
@@ -49,7 +50,7 @@ pub use scalar::Scalar;
 ///
 /// The block is a list of `let` statements and a final value (or a tuple of values).
 /// Free names are Rust scalars (`f32`/`f64`) from the surrounding code; values of a named
-/// type enter through a typed let, `let s: Sphere = s_rust;`. See the README for the full
+/// type enter through a typed let, `let s: DualSphere = s_rust;`. See the README for the full
 /// language.
 ///
 /// ```
@@ -76,14 +77,14 @@ pub use cga_macros::__layouts;
 /// The function is generic over `T: Scalar`; its arguments are the block's Rust inputs.
 ///
 /// ```
-/// use cga_core::{cga_fn, Circle};
+/// use cga_core::{cga_fn, DualCircle};
 ///
 /// cga_fn! {
 ///     /// The circle where two spheres meet: one about the origin, one about (x, y, z).
-///     fn meet<T: Scalar>(x: T, y: T, z: T, r1: T, r2: T) -> Circle<T> {
-///         let s1: Sphere = up(x, y, z) - 0.5 * r2 * r2 * einf;
-///         let s2: OriginSphere = e0 - 0.5 * r1 * r1 * einf;
-///         let c: Circle = s1 ^ s2;
+///     fn meet<T: Scalar>(x: T, y: T, z: T, r1: T, r2: T) -> DualCircle<T> {
+///         let s1: DualSphere = up(x, y, z) - 0.5 * r2 * r2 * einf;
+///         let s2: DualOriginSphere = e0 - 0.5 * r1 * r1 * einf;
+///         let c: DualCircle = s1 ^ s2;
 ///         c
 ///     }
 ///     /// What `meet` costs.
@@ -126,17 +127,25 @@ mod tests {
     fn structs_have_the_macros_layouts() {
         let ours = [
             layout_of::<Pseudoscalar<f32>>(),
-            layout_of::<OriginSphere<f32>>(),
+            layout_of::<DualOriginSphere<f32>>(),
             layout_of::<Vector<f32>>(),
             layout_of::<Point<f32>>(),
             layout_of::<Rotor<f32>>(),
             layout_of::<Translator<f32>>(),
-            layout_of::<Sphere<f32>>(),
+            layout_of::<DualSphere<f32>>(),
+            layout_of::<DualPlane<f32>>(),
+            layout_of::<FlatPoint<f32>>(),
+            layout_of::<DualFlatPoint<f32>>(),
             layout_of::<Plane<f32>>(),
+            layout_of::<ConformalVector<f32>>(),
+            layout_of::<Sphere<f32>>(),
+            layout_of::<DualLine<f32>>(),
             layout_of::<Line<f32>>(),
             layout_of::<Motor<f32>>(),
-            layout_of::<Circle<f32>>(),
             layout_of::<PointPair<f32>>(),
+            layout_of::<DualCircle<f32>>(),
+            layout_of::<Circle<f32>>(),
+            layout_of::<DualPointPair<f32>>(),
             layout_of::<Multivector<f32>>(),
         ];
         let macros: Vec<(&str, &[&str])> = __layouts!().iter().copied().filter(|(name, _)| *name != "Scalar").collect();

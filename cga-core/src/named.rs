@@ -1,6 +1,11 @@
 //! The named blade types. Each stores only the coefficients that can be non-zero; a
-//! coefficient fixed by the type (Gaigen 2's `Sphere(e0=1, …)`) has no field at all.
+//! coefficient fixed by the type (Gaigen 2's `dualSphere(e0=1, …)`) has no field at all.
 //! Field names are the blade names of the `cga!` language (`e31` is `e3∧e1`).
+//!
+//! The naming scheme is Gaigen 2's `c3ga` (and the book of Dorst, Fontijne and Mann): a bare
+//! name is the **direct** (OPNS) form, the blade spanned by points with `^` (`a ^ b ^ einf` is
+//! a [`Line`]); `Dual…` is the **dual** (IPNS) form, the vectors the object is orthogonal to
+//! (`up(c) - ½r² einf` is a [`DualSphere`]). `dual` and `undual` convert between them.
 
 use crate::{Multivector, Scalar};
 
@@ -9,7 +14,7 @@ use crate::{Multivector, Scalar};
 /// The macro and these structs share one layout definition; a test compares
 /// [`NamedType::FIELDS`] with the macro's table for every type.
 pub trait NamedType {
-    /// The type's name in `cga!` (`"Sphere"`).
+    /// The type's name in `cga!` (`"DualSphere"`).
     const NAME: &'static str;
     /// The struct's fields in declaration order.
     const FIELDS: &'static [&'static str];
@@ -75,36 +80,36 @@ named_type! {
     /// is a sphere of radius 0; an imaginary sphere has `r² < 0`.
     ///
     /// ```
-    /// use cga_core::{cga, Sphere};
+    /// use cga_core::{cga, DualSphere};
     /// let (x, y, z, r) = (1.0f64, 2.0, 2.0, 0.5);
-    /// let s: Sphere<f64> = cga! { up(x, y, z) - 0.5 * r * r * einf };
+    /// let s: DualSphere<f64> = cga! { up(x, y, z) - 0.5 * r * r * einf };
     /// assert_eq!((s.e1, s.e2, s.e3, s.einf), (1.0, 2.0, 2.0, 4.375));
     /// ```
-    Sphere { e1, e2, e3, einf } fixed { "e0" = 1.0 }
+    DualSphere { e1, e2, e3, einf } fixed { "e0" = 1.0 }
 }
 
 named_type! {
     /// A dual sphere centred at the origin, `e0 − ½r² einf` (Gaigen 2's `originSphere`).
     ///
     /// ```
-    /// use cga_core::{cga, OriginSphere};
+    /// use cga_core::{cga, DualOriginSphere};
     /// let l1 = 1.4f32;
-    /// let s: OriginSphere<f32> = cga! { e0 - 0.5 * l1 * l1 * einf };
+    /// let s: DualOriginSphere<f32> = cga! { e0 - 0.5 * l1 * l1 * einf };
     /// assert_eq!(s.e0, 1.0);
     /// ```
-    OriginSphere { e0, einf }
+    DualOriginSphere { e0, einf }
 }
 
 named_type! {
     /// A dual plane `n + d einf` (unit normal `n`, distance `d` from the origin).
     ///
     /// ```
-    /// use cga_core::{cga, Plane};
+    /// use cga_core::{cga, DualPlane};
     /// let d = 3.0f64;
-    /// let plane: Plane<f64> = cga! { e3 + d * einf };
+    /// let plane: DualPlane<f64> = cga! { e3 + d * einf };
     /// assert_eq!((plane.e3, plane.einf), (1.0, 3.0));
     /// ```
-    Plane { e1, e2, e3, einf }
+    DualPlane { e1, e2, e3, einf }
 }
 
 named_type! {
@@ -113,46 +118,155 @@ named_type! {
     /// and `p`.
     ///
     /// ```
-    /// use cga_core::{cga, Line};
+    /// use cga_core::{cga, DualLine};
     /// let (x, y, z) = (0.0f64, 0.0, 2.0);
     /// // A typed let names the type: an untyped Euclidean bivector would be the narrower Rotor.
-    /// let l: Line<f64> = cga! { let l: Line = dual(e0 ^ up(x, y, z) ^ einf); l };
+    /// let l: DualLine<f64> = cga! { let l: DualLine = dual(e0 ^ up(x, y, z) ^ einf); l };
     /// // −2 e12 = 2 e2∧e1 = 2k: a line through the origin is the pure quaternion of its direction.
     /// assert_eq!((l.e12, l.e1inf, l.e2inf, l.e3inf), (-2.0, 0.0, 0.0, 0.0));
     /// ```
-    Line { e23, e31, e12, e1inf, e2inf, e3inf }
+    DualLine { e23, e31, e12, e1inf, e2inf, e3inf }
 }
 
 named_type! {
-    /// A bivector holding a dual circle, such as the intersection `s1 ^ s2` of two dual
-    /// spheres: all ten bivectors, Euclidean (`e23 e31 e12`), with `einf`, with `e0`, and
-    /// `e0inf`.
+    /// A dual circle, such as the intersection `s1 ^ s2` of two dual spheres: all ten
+    /// bivectors, Euclidean (`e23 e31 e12`), with `einf`, with `e0`, and `e0inf`. Same layout
+    /// as [`PointPair`], which an untyped bivector becomes: name a `DualCircle` with a typed
+    /// let. `dual` turns it into the direct [`Circle`].
     ///
     /// ```
-    /// use cga_core::{cga, Circle};
+    /// use cga_core::{cga, DualCircle};
     /// let (x, y, z, l1, l2) = (1.0f32, 1.0, 1.0, 1.4, 1.3);
-    /// let c: Circle<f32> = cga! {
+    /// let c: DualCircle<f32> = cga! {
     ///     let s1 = up(x, y, z) - 0.5 * l2 * l2 * einf;
     ///     let s2 = e0 - 0.5 * l1 * l1 * einf;
-    ///     s1 ^ s2
+    ///     let c: DualCircle = s1 ^ s2;
+    ///     c
     /// };
     /// assert_eq!(c.e01, -1.0); // e1 ∧ e0 = −e01, times x = 1
     /// ```
-    Circle { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
+    DualCircle { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
 }
 
 named_type! {
-    /// A bivector holding a point pair (the paper's `PP`, the dual of a circle meeting a
-    /// plane). Same layout as [`Circle`]; an untyped `cga!` value of this shape becomes a
-    /// `Circle`, so name a `PointPair` with a typed let.
+    /// A point pair `a ^ b` (direct), such as the paper's `PP`, the dual of a circle meeting
+    /// a plane: all ten bivectors. An untyped bivector of `cga!` becomes a `PointPair`.
     ///
     /// ```
     /// use cga_core::{cga, PointPair};
     /// let (x, y, z) = (1.0f64, 0.0, 0.0);
-    /// let pp: PointPair<f64> = cga! { let pp: PointPair = up(x, y, z) ^ e0; pp };
+    /// let pp: PointPair<f64> = cga! { up(x, y, z) ^ e0 };
     /// assert_eq!(pp.e01, -1.0);
     /// ```
     PointPair { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
+}
+
+named_type! {
+    /// A flat point `p ^ einf` (direct): `e0inf` is its weight, `e1inf e2inf e3inf` the
+    /// point times the weight. What a line and a plane meet in.
+    ///
+    /// ```
+    /// use cga_core::{cga, FlatPoint};
+    /// let (x, y, z) = (1.0f64, 2.0, 3.0);
+    /// let f: FlatPoint<f64> = cga! { up(x, y, z) ^ einf };
+    /// assert_eq!((f.e1inf, f.e2inf, f.e3inf, f.e0inf), (1.0, 2.0, 3.0, 1.0));
+    /// ```
+    FlatPoint { e1inf, e2inf, e3inf, e0inf }
+}
+
+named_type! {
+    /// A dual flat point: the meet of a [`DualLine`] and a [`DualPlane`] by `^`, the dual of a
+    /// [`FlatPoint`].
+    ///
+    /// ```
+    /// use cga_core::{cga, DualFlatPoint};
+    /// let (x, y, z) = (1.0f64, 2.0, 3.0);
+    /// let f: DualFlatPoint<f64> = cga! { dual(up(x, y, z) ^ einf) };
+    /// assert_eq!(f.e123.abs(), 1.0);
+    /// ```
+    DualFlatPoint { e123, e23inf, e31inf, e12inf }
+}
+
+named_type! {
+    /// A line `a ^ b ^ einf` (direct) through the points `a` and `b`: the direction
+    /// `e01inf e02inf e03inf` (`b − a`) and the moment `e23inf e31inf e12inf` (`a ∧ b`).
+    ///
+    /// ```
+    /// use cga_core::{cga, Line};
+    /// let (x, y, z) = (0.0f64, 0.0, 2.0);
+    /// let l: Line<f64> = cga! { e0 ^ up(x, y, z) ^ einf };
+    /// assert_eq!((l.e01inf, l.e02inf, l.e03inf, l.e12inf), (0.0, 0.0, 2.0, 0.0));
+    /// ```
+    Line { e01inf, e02inf, e03inf, e23inf, e31inf, e12inf }
+}
+
+named_type! {
+    /// A circle `a ^ b ^ c` (direct) through three points: all ten trivectors. Same layout
+    /// as [`DualPointPair`]; an untyped trivector of `cga!` becomes a `Circle`.
+    ///
+    /// ```
+    /// use cga_core::{cga, Circle};
+    /// let r = 2.0f64;
+    /// let c: Circle<f64> = cga! { up(r, 0.0, 0.0) ^ up(0.0, r, 0.0) ^ up(-r, 0.0, 0.0) };
+    /// // The circle of radius 2 about the origin in the e12 plane: no e3 blades.
+    /// assert_eq!((c.e023, c.e031, c.e123), (0.0, 0.0, 0.0));
+    /// ```
+    Circle { e123, e023, e031, e012, e23inf, e31inf, e12inf, e01inf, e02inf, e03inf }
+}
+
+named_type! {
+    /// A dual point pair, such as the paper's `c_e ^ pi` (a dual circle meeting a dual
+    /// plane): all ten trivectors. Same layout as [`Circle`], which an untyped trivector
+    /// becomes: name a `DualPointPair` with a typed let.
+    ///
+    /// ```
+    /// use cga_core::{cga, DualPointPair};
+    /// let (x, y, z) = (1.0f64, 0.0, 0.0);
+    /// let pp: DualPointPair<f64> = cga! { let pp: DualPointPair = dual(up(x, y, z) ^ e0); pp };
+    /// assert!(pp.e23inf.abs() + pp.e023.abs() > 0.0);
+    /// ```
+    DualPointPair { e123, e023, e031, e012, e23inf, e31inf, e12inf, e01inf, e02inf, e03inf }
+}
+
+named_type! {
+    /// A plane `a ^ b ^ c ^ einf` (direct) through three points: the normal's dual
+    /// `e023inf e031inf e012inf` and the distance part `e123inf`.
+    ///
+    /// ```
+    /// use cga_core::{cga, Plane};
+    /// let d = 3.0f64;
+    /// let p: Plane<f64> = cga! { up(0.0, 0.0, d) ^ up(1.0, 0.0, d) ^ up(0.0, 1.0, d) ^ einf };
+    /// assert_eq!((p.e023inf, p.e031inf), (0.0, 0.0));
+    /// assert_eq!(p.e123inf, d * p.e012inf);
+    /// ```
+    Plane { e023inf, e031inf, e012inf, e123inf }
+}
+
+named_type! {
+    /// A sphere `a ^ b ^ c ^ d` (direct) through four points: all five 4-vectors. Its dual
+    /// is a weighted [`DualSphere`] (a [`ConformalVector`]).
+    ///
+    /// ```
+    /// use cga_core::{cga, Sphere};
+    /// let r = 1.0f64;
+    /// let s: Sphere<f64> = cga! { up(r, 0.0, 0.0) ^ up(0.0, r, 0.0) ^ up(-r, 0.0, 0.0) ^ up(0.0, 0.0, r) };
+    /// // Centred on the origin: no e0inf-with-Euclidean-vector blades.
+    /// assert_eq!((s.e023inf, s.e031inf, s.e012inf), (0.0, 0.0, 0.0));
+    /// ```
+    Sphere { e0123, e023inf, e031inf, e012inf, e123inf }
+}
+
+named_type! {
+    /// A general conformal vector `e0 e1 e2 e3 einf`: an unnormalised point or a weighted
+    /// dual sphere or plane (any grade-1 value; [`Point`] and [`DualSphere`] fix `e0 = 1`).
+    ///
+    /// ```
+    /// use cga_core::{cga, ConformalVector, Point};
+    /// let p: Point<f64> = glam::DVec3::new(1.0, 2.0, 2.0).into();
+    /// let v: ConformalVector<f64> = cga! { let p: Point = p; 2.0 * p };
+    /// assert_eq!((v.e0, v.e1, v.einf), (2.0, 2.0, 9.0));
+    /// ```
+    ConformalVector { e0, e1, e2, e3, einf }
 }
 
 named_type! {

@@ -163,7 +163,7 @@ pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
 }
 
 /// Renders generated tokens the way rustfmt would write a simple expression: `T::sqrt(t0)`,
-/// `a * -b`, `Circle { e23: t1, … }` (proc-macro2's `to_string` spaces every token).
+/// `a * -b`, `DualCircle { e23: t1, … }` (proc-macro2's `to_string` spaces every token).
 fn pretty(tokens: TokenStream) -> String {
     use proc_macro2::{Delimiter, Spacing, TokenTree};
     #[derive(PartialEq)]

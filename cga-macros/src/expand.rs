@@ -189,7 +189,7 @@ impl Expander {
             self.evaluate(value);
             return Binding::Poisoned;
         };
-        // `let s: Sphere = s_rust;` with `s_rust` from Rust: a typed input.
+        // `let s: DualSphere = s_rust;` with `s_rust` from Rust: a typed input.
         if let ExprKind::Name(name) = &value.kind {
             let text = name.to_string();
             if !self.bindings.contains_key(&text) && matches!(blade::lookup(&text), Lookup::NotABlade) {
@@ -202,7 +202,7 @@ impl Expander {
         let Some(result) = self.evaluate(value) else {
             return Binding::Poisoned;
         };
-        if let Err(message) = infer::check_fits(named, &result, &self.atoms) {
+        if let Err(message) = infer::check_typed_let(named, &result, &self.atoms) {
             self.errors.spanned(&value.tokens, message);
         }
         Binding::Value { value: result, ty: Some(named) }

@@ -28,7 +28,7 @@ fn list(blades: &[String]) -> String {
     }
 }
 
-/// `Circle (e23 e31 …)`: a type and the blades it holds.
+/// `DualCircle (e23 e31 …)`: a type and the blades it holds.
 pub fn describe(ty: &NamedType) -> String {
     match ty.storage {
         Storage::Scalar => "Scalar".to_string(),
@@ -40,6 +40,26 @@ pub fn describe(ty: &NamedType) -> String {
         }
         Storage::Blades { fields, .. } => format!("{} ({})", ty.name, fields.join(" ")),
     }
+}
+
+/// [`check_fits`] for a typed let, with a hint where the value is the other form of the same
+/// object (`let s: Sphere = up(c) - …` is a `DualSphere`): the naming scheme's usual slip.
+pub fn check_typed_let(ty: &NamedType, value: &Multivector, atoms: &Atoms) -> Result<(), String> {
+    check_fits(ty, value, atoms).map_err(|message| {
+        let (other, converts) = match ty.name.strip_prefix("Dual") {
+            Some(direct) => (direct.to_string(), "dual"),
+            None => (format!("Dual{}", ty.name), "undual"),
+        };
+        match crate::types::named_type(&other) {
+            Some(other_ty) if check_fits(other_ty, value, atoms).is_ok() => format!(
+                "{message}. The value is a {other}, the {} form of the same object; name it so, or write \
+                 `{converts}(…)` to turn it into a {}",
+                if other.starts_with("Dual") { "dual" } else { "direct" },
+                ty.name,
+            ),
+            _ => message,
+        }
+    })
 }
 
 /// Checks that `value` can be stored in `ty`: no blade outside the type, fixed coefficients
@@ -104,7 +124,7 @@ pub fn check_fits(ty: &NamedType, value: &Multivector, atoms: &Atoms) -> Result<
         if !identity::is_zero(&coefficient(NullBlade::INFINITY).sub(&square.scale(Rational::new(1, 2))), atoms) {
             return Err(format!(
                 "expected {}, found a value whose einf coefficient is not ½|x|²: it is not a null point \
-                 (a sphere of non-zero radius is a Sphere)",
+                 (a sphere of non-zero radius is a DualSphere)",
                 describe(ty)
             ));
         }

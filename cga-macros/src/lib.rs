@@ -146,11 +146,11 @@ mod never_panics {
 
     const ELBOW: &str = "
         let pw = up(x, y, z);
-        let s1: Sphere = pw - 0.5 * l2 * l2 * einf;
-        let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;
-        let c_e: Circle = s1 ^ s2;
-        let l_sw: Line = dual(e0 ^ pw ^ einf);
-        let pi: Plane = dual(up(0.0, 0.0, 1.0) ^ pw ^ e0 ^ einf);
+        let s1: DualSphere = pw - 0.5 * l2 * l2 * einf;
+        let s2: DualOriginSphere = e0 - 0.5 * l1 * l1 * einf;
+        let c_e: DualCircle = s1 ^ s2;
+        let l_sw: DualLine = dual(e0 ^ pw ^ einf);
+        let pi: DualPlane = dual(up(0.0, 0.0, 1.0) ^ pw ^ e0 ^ einf);
         let q: Rotor = cos(0.5 * s) + sin(0.5 * s) * l_sw / norm(l_sw);
         let pp: PointPair = dual(c_e ^ (q * pi * reverse(q)));
         let inv = inverse(einf << pp);
@@ -166,8 +166,8 @@ mod never_panics {
         "=",
         ";",
         ":",
-        "Sphere",
-        "Circle",
+        "DualSphere",
+        "DualCircle",
         "Point",
         "Multivector",
         "Scalar",
@@ -318,7 +318,7 @@ mod never_panics {
         }
 
         #[test]
-        fn random_well_formed_expressions_never_panic(e in expression(), typed in prop::sample::select(vec!["Multivector", "Circle", "Scalar", "Rotor"])) {
+        fn random_well_formed_expressions_never_panic(e in expression(), typed in prop::sample::select(vec!["Multivector", "DualCircle", "Scalar", "Rotor"])) {
             let block = format!("let a: Multivector = a; let r: {typed} = {e}; let m: Multivector = {e}; (r, m)");
             prop_assert!(expand(&block).is_ok());
         }

@@ -157,7 +157,7 @@ fn parse_type(ty: Type, errors: &mut Errors) -> Option<Ident> {
             return None;
         }
     }
-    errors.spanned(ty, "expected a cga! type name such as `Sphere`, `Circle`, `Rotor` or `Multivector`");
+    errors.spanned(ty, "expected a cga! type name such as `DualSphere`, `DualCircle`, `Rotor` or `Multivector`");
     None
 }
 

@@ -11,7 +11,7 @@ pub enum Storage {
     /// A plain scalar `T`.
     Scalar,
     /// One field per blade (named as the blade, `scalar` for grade 0), plus coefficients
-    /// fixed by the type (Gaigen 2's `Sphere(e0=1, …)`), which have no field.
+    /// fixed by the type (Gaigen 2's `DualSphere(e0=1, …)`), which have no field.
     Blades { fields: &'static [&'static str], fixed: &'static [(&'static str, i128)] },
     /// A normalised conformal point: fields `x y z` hold `e1 e2 e3`; `e0 = 1` and
     /// `einf = ½|x|²` are implied.
@@ -27,35 +27,49 @@ pub struct NamedType {
 }
 
 const BIVECTOR: &[&str] = &["e23", "e31", "e12", "e1inf", "e2inf", "e3inf", "e01", "e02", "e03", "e0inf"];
+const TRIVECTOR: &[&str] =
+    &["e123", "e023", "e031", "e012", "e23inf", "e31inf", "e12inf", "e01inf", "e02inf", "e03inf"];
+
+const fn blades(fields: &'static [&'static str]) -> Storage {
+    Storage::Blades { fields, fixed: &[] }
+}
 
 /// Every named type, narrowest first: the tail of a block becomes the first one that holds
-/// its value. `Circle` and `PointPair` share a layout; an untyped tail picks `Circle`.
+/// its value. Two pairs share a layout — `PointPair`/`DualCircle` (bivectors) and
+/// `Circle`/`DualPointPair` (trivectors) — and there the direct form comes first, so an
+/// untyped `a ^ b` of points is a `PointPair` and a dual circle is named with a typed let.
+///
+/// Naming scheme (Gaigen 2's `c3ga`, the book of Dorst, Fontijne and Mann): a bare name is
+/// the direct (OPNS) form, spanned by points with `^`; `Dual…` is the dual (IPNS) form, the
+/// vectors it is orthogonal to (`dual(Sphere)` is a `DualSphere`).
 pub const NAMED_TYPES: &[NamedType] = &[
     NamedType { name: "Scalar", storage: Storage::Scalar },
-    NamedType { name: "Pseudoscalar", storage: Storage::Blades { fields: &["e0123inf"], fixed: &[] } },
-    NamedType { name: "OriginSphere", storage: Storage::Blades { fields: &["e0", "einf"], fixed: &[] } },
-    NamedType { name: "Vector", storage: Storage::Blades { fields: &["e1", "e2", "e3"], fixed: &[] } },
+    NamedType { name: "Pseudoscalar", storage: blades(&["e0123inf"]) },
+    NamedType { name: "DualOriginSphere", storage: blades(&["e0", "einf"]) },
+    NamedType { name: "Vector", storage: blades(&["e1", "e2", "e3"]) },
     NamedType { name: "Point", storage: Storage::Point },
-    NamedType { name: "Rotor", storage: Storage::Blades { fields: &["scalar", "e23", "e31", "e12"], fixed: &[] } },
+    NamedType { name: "Rotor", storage: blades(&["scalar", "e23", "e31", "e12"]) },
+    NamedType { name: "Translator", storage: blades(&["scalar", "e1inf", "e2inf", "e3inf"]) },
     NamedType {
-        name: "Translator",
-        storage: Storage::Blades { fields: &["scalar", "e1inf", "e2inf", "e3inf"], fixed: &[] },
+        name: "DualSphere",
+        storage: Storage::Blades { fields: &["e1", "e2", "e3", "einf"], fixed: &[("e0", 1)] },
     },
-    NamedType { name: "Sphere", storage: Storage::Blades { fields: &["e1", "e2", "e3", "einf"], fixed: &[("e0", 1)] } },
-    NamedType { name: "Plane", storage: Storage::Blades { fields: &["e1", "e2", "e3", "einf"], fixed: &[] } },
-    NamedType {
-        name: "Line",
-        storage: Storage::Blades { fields: &["e23", "e31", "e12", "e1inf", "e2inf", "e3inf"], fixed: &[] },
-    },
+    NamedType { name: "DualPlane", storage: blades(&["e1", "e2", "e3", "einf"]) },
+    NamedType { name: "FlatPoint", storage: blades(&["e1inf", "e2inf", "e3inf", "e0inf"]) },
+    NamedType { name: "DualFlatPoint", storage: blades(&["e123", "e23inf", "e31inf", "e12inf"]) },
+    NamedType { name: "Plane", storage: blades(&["e023inf", "e031inf", "e012inf", "e123inf"]) },
+    NamedType { name: "ConformalVector", storage: blades(&["e0", "e1", "e2", "e3", "einf"]) },
+    NamedType { name: "Sphere", storage: blades(&["e0123", "e023inf", "e031inf", "e012inf", "e123inf"]) },
+    NamedType { name: "DualLine", storage: blades(&["e23", "e31", "e12", "e1inf", "e2inf", "e3inf"]) },
+    NamedType { name: "Line", storage: blades(&["e01inf", "e02inf", "e03inf", "e23inf", "e31inf", "e12inf"]) },
     NamedType {
         name: "Motor",
-        storage: Storage::Blades {
-            fields: &["scalar", "e23", "e31", "e12", "e1inf", "e2inf", "e3inf", "e123inf"],
-            fixed: &[],
-        },
+        storage: blades(&["scalar", "e23", "e31", "e12", "e1inf", "e2inf", "e3inf", "e123inf"]),
     },
-    NamedType { name: "Circle", storage: Storage::Blades { fields: BIVECTOR, fixed: &[] } },
-    NamedType { name: "PointPair", storage: Storage::Blades { fields: BIVECTOR, fixed: &[] } },
+    NamedType { name: "PointPair", storage: blades(BIVECTOR) },
+    NamedType { name: "DualCircle", storage: blades(BIVECTOR) },
+    NamedType { name: "Circle", storage: blades(TRIVECTOR) },
+    NamedType { name: "DualPointPair", storage: blades(TRIVECTOR) },
     NamedType { name: "Multivector", storage: Storage::Dense },
 ];
 

@@ -39,14 +39,14 @@ cga_fn! {
         let n: Vector = unit(nx * e1 + ny * e2 + nz * e3);
         let w: Vector = d * n;
         let pw = up(w);
-        let s1: Sphere = pw - 0.5 * l2 * l2 * einf;          // about the wrist, radius L2
+        let s1: DualSphere = pw - 0.5 * l2 * l2 * einf;      // about the wrist, radius L2
         // About the shoulder, radius L1, with L1² written as L2² + delta: then L2² cancels
         // exactly in the circle's plane below, which keeps delta's factored precision.
-        let s2: OriginSphere = e0 - 0.5 * (l2 * l2 + delta) * einf;
-        let c_e: Circle = s1 ^ s2;                           // the elbow circle
-        let l_sw: Line = dual(e0 ^ up(n) ^ einf);            // shoulder → wrist, unit
+        let s2: DualOriginSphere = e0 - 0.5 * (l2 * l2 + delta) * einf;
+        let c_e: DualCircle = s1 ^ s2;                       // the elbow circle
+        let l_sw: DualLine = dual(e0 ^ up(n) ^ einf);        // shoulder → wrist, unit
         let pe2 = up(0.0, 0.0, 1.0);                         // swivel reference point: +Z
-        let pi_swivel_0: Plane = dual(pe2 ^ up(n) ^ e0 ^ einf);
+        let pi_swivel_0: DualPlane = dual(pe2 ^ up(n) ^ e0 ^ einf);
         // The swivel rotor q = cos(θ/2) + sin(θ/2) l_sw turns a vector v ⟂ l_sw's axis to
         // q v ~q = v ~q² = v (cos θ − sin θ l_sw): cos θ and sin θ come from the caller.
         let turn: Rotor = cos_swivel - sin_swivel * l_sw;
@@ -55,13 +55,13 @@ cga_fn! {
         // carrying it (the twist's cosine and sine, squared, times |l_m|²) would underflow in
         // f32 for a short upper arm.
         let pi_norm = norm(pi_swivel_0);
-        let pi_swivel: Plane = cut(pi_swivel_0 * turn / pi_norm);
+        let pi_swivel: DualPlane = cut(pi_swivel_0 * turn / pi_norm);
         // The paper splits the point pair dual(c_e ^ pi_swivel) with (√(PP·PP) − PP)/(einf⌋PP);
         // at full extension PP degenerates and that divides 0 by 0. The same point is the
         // circle's centre plus its radius along the swivel direction: the centre is where the
         // circle's plane (s1 − s2, the radical plane) meets l_sw, the direction is the
         // swivel plane's normal turned about l_sw, and the squared radius is clamped at 0.
-        let pi_circle: Plane = einf << c_e;                  // = s1 − s2, the circle's plane
+        let pi_circle: DualPlane = einf << c_e;              // = s1 − s2, the circle's plane
         // Named (cut): expanded, |centre|² below would cancel terms of size L2² in f32.
         let along = cut(-(pi_circle << e0) / (pi_circle << pi_circle) * d);
         let centre: Vector = along * n;
@@ -103,7 +103,7 @@ cga_fn! {
         // b: from the origin to p_ze + p_e, the line's direction (named: its three coordinates
         // are numbers, and |b|² their sum of squares, with no cancellation).
         let b: Vector = cut(p_e + select(elbow_z, l1, -l1) * e3);
-        let l_m: Line = dual(e0 ^ up(b) ^ einf);
+        let l_m: DualLine = dual(e0 ^ up(b) ^ einf);
         // q12 = l_m / |l_m|, turned by π about x (· e32) below the xy-plane. It is kept
         // unnormalised: its sandwiches below need only |l_m|² = |b|², and its square root is
         // merged with q3's (√a·√b = √(ab)): one square root and one division fewer.

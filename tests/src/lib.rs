@@ -5,7 +5,8 @@
 #![forbid(unsafe_code)]
 
 use cga_core::{
-    Circle, Line, Motor, Multivector, OriginSphere, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere, Translator,
+    Circle, ConformalVector, DualCircle, DualFlatPoint, DualLine, DualOriginSphere, DualPlane, DualPointPair,
+    DualSphere, FlatPoint, Line, Motor, Multivector, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere, Translator,
     Vector,
 };
 
@@ -32,16 +33,24 @@ macro_rules! sample {
 sample! {
     Vector { e1, e2, e3 }
     Point { x, y, z }
-    Sphere { e1, e2, e3, einf }
-    OriginSphere { e0, einf }
-    Plane { e1, e2, e3, einf }
-    Line { e23, e31, e12, e1inf, e2inf, e3inf }
-    Circle { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
+    DualSphere { e1, e2, e3, einf }
+    DualOriginSphere { e0, einf }
+    DualPlane { e1, e2, e3, einf }
+    DualLine { e23, e31, e12, e1inf, e2inf, e3inf }
+    DualCircle { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
     PointPair { e23, e31, e12, e1inf, e2inf, e3inf, e01, e02, e03, e0inf }
     Rotor { scalar, e23, e31, e12 }
     Translator { scalar, e1inf, e2inf, e3inf }
     Motor { scalar, e23, e31, e12, e1inf, e2inf, e3inf, e123inf }
     Pseudoscalar { e0123inf }
+    FlatPoint { e1inf, e2inf, e3inf, e0inf }
+    DualFlatPoint { e123, e23inf, e31inf, e12inf }
+    Line { e01inf, e02inf, e03inf, e23inf, e31inf, e12inf }
+    Circle { e123, e023, e031, e012, e23inf, e31inf, e12inf, e01inf, e02inf, e03inf }
+    DualPointPair { e123, e023, e031, e012, e23inf, e31inf, e12inf, e01inf, e02inf, e03inf }
+    Plane { e023inf, e031inf, e012inf, e123inf }
+    Sphere { e0123, e023inf, e031inf, e012inf, e123inf }
+    ConformalVector { e0, e1, e2, e3, einf }
 }
 
 impl Sample for Multivector<f64> {

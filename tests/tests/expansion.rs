@@ -1,14 +1,14 @@
 //! What `cga!` expands to: straight-line scalar code with the zero terms gone, inspected
 //! through `cga_expansion!` (the same pipeline as `cga!`, returned as data).
 
-use cga_core::{cga, cga_expansion, Circle, Expansion, Multivector};
+use cga_core::{cga, cga_expansion, DualCircle, Expansion, Multivector};
 
 /// The paper's first lines: the elbow circle as the meet of two spheres.
 const ELBOW_CIRCLE: Expansion = cga_expansion! {
     let pw = up(pwx, pwy, pwz);
-    let s1: Sphere = pw - 0.5 * l2 * l2 * einf;
-    let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;
-    let c_e: Circle = s1 ^ s2;
+    let s1: DualSphere = pw - 0.5 * l2 * l2 * einf;
+    let s2: DualOriginSphere = e0 - 0.5 * l1 * l1 * einf;
+    let c_e: DualCircle = s1 ^ s2;
     c_e
 };
 
@@ -22,7 +22,7 @@ fn assert_scalar_only(expansion: &Expansion) {
     for forbidden in ["Multivector", "for ", "while ", "loop", "coefficients", "fn ", ".iter"] {
         assert!(!expansion.source.contains(forbidden), "`{forbidden}` in the expansion:\n{}", expansion.source);
     }
-    assert!(value.starts_with("::cga_core::Circle {"), "{value}");
+    assert!(value.starts_with("::cga_core::DualCircle {"), "{value}");
 }
 
 #[test]
@@ -62,7 +62,7 @@ fn cancellations_across_operations_are_found_exactly() {
 #[test]
 fn common_subexpressions_are_computed_once() {
     // |x|² appears in every einf-carrying coefficient; it is one temporary.
-    let twice = cga_expansion! { let p = up(x, y, z); let q: Sphere = p - 0.5 * r * einf; (p, q) };
+    let twice = cga_expansion! { let p = up(x, y, z); let q: DualSphere = p - 0.5 * r * einf; (p, q) };
     let squares = twice.source.matches("x * x").count();
     assert_eq!(squares, 1, "{}", twice.source);
 }
@@ -112,11 +112,11 @@ fn the_elbow_circle_matches_the_papers_maple_output() {
     // C_e = 0.5(1−L1²)(pwx e15 + pwy e25 + pwz e35) − 0.5(1+L1²)(pwx e14 + pwy e24 + pwz e34)
     //       + 0.5 e45 (pwx² + pwy² + pwz² + L1² − L2²)          (paper, end of section 2)
     let (pwx, pwy, pwz, l1, l2) = (0.3f64, -1.2, 0.8, 1.4, 1.3);
-    let c: Circle<f64> = cga! {
+    let c: DualCircle<f64> = cga! {
         let pw = up(pwx, pwy, pwz);
-        let s1: Sphere = pw - 0.5 * l2 * l2 * einf;
-        let s2: OriginSphere = e0 - 0.5 * l1 * l1 * einf;
-        let c_e: Circle = s1 ^ s2;
+        let s1: DualSphere = pw - 0.5 * l2 * l2 * einf;
+        let s2: DualOriginSphere = e0 - 0.5 * l1 * l1 * einf;
+        let c_e: DualCircle = s1 ^ s2;
         c_e
     };
     let blade = |name| Multivector::<f64>::blade(name).unwrap();

@@ -1,7 +1,7 @@
 //! Algebraic identities of the conformal model, through `cga!` and the reference.
 
 use approx::assert_relative_eq;
-use cga_core::{cga, Circle, Multivector, Point, Rotor, Sphere, Vector};
+use cga_core::{cga, DualCircle, DualSphere, FlatPoint, Multivector, Point, Rotor, Vector};
 use glam::{DQuat, DVec3, Quat, Vec3};
 use proptest::prelude::*;
 
@@ -41,10 +41,10 @@ proptest! {
         prop_assume!(d > 0.1);
         let r2 = (r1 - d).abs() + t * (r1 + d - (r1 - d).abs());
         let (cx, cy, cz) = (c.x, c.y, c.z);
-        let circle: Circle<f64> = cga! {
+        let circle: DualCircle<f64> = cga! {
             let s1 = e0 - 0.5 * r1 * r1 * einf;
             let s2 = up(cx, cy, cz) - 0.5 * r2 * r2 * einf;
-            let c_e: Circle = s1 ^ s2;
+            let c_e: DualCircle = s1 ^ s2;
             c_e
         };
         // A point on both spheres: along the centre line at the radical distance, then out
@@ -55,7 +55,7 @@ proptest! {
         let (u, v) = axis.any_orthonormal_pair();
         let p = axis * along + (u * angle.cos() + v * angle.sin()) * radius;
         let (px, py, pz) = (p.x, p.y, p.z);
-        let meet: Multivector<f64> = cga! { let c: Circle = circle; let m: Multivector = up(px, py, pz) << c; m };
+        let meet: Multivector<f64> = cga! { let c: DualCircle = circle; let m: Multivector = up(px, py, pz) << c; m };
         for coefficient in meet.coefficients {
             prop_assert!(coefficient.abs() < 1e-9, "{meet:?}");
         }
@@ -63,7 +63,7 @@ proptest! {
         let reference = Multivector::up(px, py, pz) << Multivector::from(circle);
         prop_assert!(reference.coefficients.iter().all(|c| c.abs() < 1e-9));
         let (qx, qy, qz) = (px + 0.1, py, pz);
-        let off: Multivector<f64> = cga! { let c: Circle = circle; let m: Multivector = up(qx, qy, qz) << c; m };
+        let off: Multivector<f64> = cga! { let c: DualCircle = circle; let m: Multivector = up(qx, qy, qz) << c; m };
         prop_assert!(off.coefficients.iter().any(|c| c.abs() > 1e-6));
     }
 
@@ -113,13 +113,60 @@ fn quaternion_units_are_the_papers_bivectors() {
 #[test]
 fn points_convert_from_glam_and_embed_as_null_vectors() {
     let p: Point<f32> = Vec3::new(1.0, -2.0, 0.5).into();
-    let (inner, sphere): (f32, Sphere<f32>) = cga! { let p: Point = p; let s: Sphere = p; (p << p, s) };
+    let (inner, sphere): (f32, DualSphere<f32>) = cga! { let p: Point = p; let s: DualSphere = p; (p << p, s) };
     assert_eq!(inner, 0.0);
     assert_eq!(Vec3::new(sphere.e1, sphere.e2, sphere.e3), Vec3::from(p));
     assert_relative_eq!(sphere.einf, 0.5 * Vec3::from(p).length_squared());
 }
 
 proptest! {
+    /// The direct sphere through four points of a sphere is the dual of that sphere's dual
+    /// form: `dual(a ^ b ^ c ^ d)`, divided by its weight `e0`, is `up(c) − ½r² einf`. The
+    /// typed lets prove at compile time that each direct object's dual has the dual type.
+    #[test]
+    fn direct_objects_are_the_duals_of_the_dual_ones(
+        centre in prop::array::uniform3(-3.0..3.0f64),
+        radius in 0.5..3.0f64,
+        directions in prop::array::uniform4(prop::array::uniform3(-1.0..1.0f64)),
+    ) {
+        let centre = DVec3::from(centre);
+        let directions = directions.map(DVec3::from);
+        prop_assume!(directions.iter().all(|d| d.length() > 0.1));
+        let [a, b, c, d] = directions.map(|u| centre + u.normalize() * radius);
+        // Four points in general position: the tetrahedron has volume.
+        prop_assume!((b - a).cross(c - a).dot(d - a).abs() > 0.05 * radius.powi(3));
+        let (dual_sphere, round_trips) = cga! {
+            let a = up(a.x, a.y, a.z);
+            let b = up(b.x, b.y, b.z);
+            let c = up(c.x, c.y, c.z);
+            let sphere: Sphere = a ^ b ^ c ^ up(d.x, d.y, d.z);
+            let dual_sphere: ConformalVector = dual(sphere);
+            let line: Line = a ^ b ^ einf;
+            let dual_line: DualLine = dual(line);
+            let plane: Plane = a ^ b ^ c ^ einf;
+            let dual_plane: DualPlane = dual(plane);
+            let circle: Circle = a ^ b ^ c;
+            let dual_circle: DualCircle = dual(circle);
+            let point_pair: PointPair = a ^ b;
+            let dual_point_pair: DualPointPair = dual(point_pair);
+            let flat: FlatPoint = a ^ einf;
+            let dual_flat: DualFlatPoint = dual(flat);
+            // undual inverts dual on every one of them: all of the differences are 0.
+            let differences: Multivector = (undual(dual_line) - line) + (undual(dual_plane) - plane)
+                + (undual(dual_circle) - circle) + (undual(dual_point_pair) - point_pair)
+                + (undual(dual_flat) - flat) + (undual(dual_sphere) - sphere);
+            (dual_sphere, differences)
+        };
+        prop_assert!(round_trips.coefficients.iter().all(|c| c.abs() <= 1e-9), "undual ∘ dual ≠ identity: {round_trips:?}");
+        let weight = dual_sphere.e0;
+        prop_assert!(weight.abs() > 1e-9);
+        let expected = DualSphere::new(centre.x, centre.y, centre.z, 0.5 * (centre.length_squared() - radius * radius));
+        let found = [dual_sphere.e1 / weight, dual_sphere.e2 / weight, dual_sphere.e3 / weight, dual_sphere.einf / weight];
+        for (f, e) in found.iter().zip([expected.e1, expected.e2, expected.e3, expected.einf]) {
+            prop_assert!((f - e).abs() <= 1e-9 * (1.0 + e.abs()), "{found:?} vs {expected:?}");
+        }
+    }
+
     /// `(a ^ b ^ einf) & plane` is the flat point where the line through `a` and `b` meets
     /// the plane through `p`, `q`, `r`: proportional to `up(x) ^ einf` at the intersection `x`.
     #[test]
@@ -137,12 +184,14 @@ proptest! {
         let u = n.any_orthonormal_vector();
         let v = n.cross(u);
         let [p, q, r] = [n * offset, n * offset + u, n * offset + v];
-        let meet: Multivector<f64> = cga! {
-            let line = up(a.x, a.y, a.z) ^ up(b.x, b.y, b.z) ^ einf;
-            let plane = up(p.x, p.y, p.z) ^ up(q.x, q.y, q.z) ^ up(r.x, r.y, r.z) ^ einf;
-            let flat: Multivector = line & plane;
-            flat
+        // Typed lets: the macro proves each value has its type's blades, and the untyped
+        // tail's narrowest type is the flat point.
+        let meet: FlatPoint<f64> = cga! {
+            let line: Line = up(a.x, a.y, a.z) ^ up(b.x, b.y, b.z) ^ einf;
+            let plane: Plane = up(p.x, p.y, p.z) ^ up(q.x, q.y, q.z) ^ up(r.x, r.y, r.z) ^ einf;
+            line & plane
         };
+        let meet = Multivector::from(meet);
         let t = (offset - a.dot(n)) / (b - a).dot(n);
         let x = a + (b - a) * t;
         let expected = Multivector::up(x.x, x.y, x.z) ^ Multivector::blade("einf").unwrap();
@@ -279,8 +328,8 @@ proptest! {
         }
         let [b23, b31, b12] = b;
         let [m1, m2, m3] = moment;
-        let bivector = cga_core::Line::new(b23, b31, b12, m1, m2, m3);
-        let back: cga_core::Line<f64> = cga! { let b: Line = bivector; let l: Line = log(exp(b)); l };
+        let bivector = cga_core::DualLine::new(b23, b31, b12, m1, m2, m3);
+        let back: cga_core::DualLine<f64> = cga! { let b: DualLine = bivector; let l: DualLine = log(exp(b)); l };
         let (x, y) = (Multivector::from(back), Multivector::from(bivector));
         for (a, e) in x.coefficients.iter().zip(&y.coefficients) {
             prop_assert!((a - e).abs() <= 1e-10, "{x:?} vs {y:?}");

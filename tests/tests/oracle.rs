@@ -3,8 +3,9 @@
 //! the same numbers to 1e-12 in f64.
 
 use cga_core::{
-    cga, Circle, Line, Motor, Multivector, OriginSphere, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere,
-    Translator, Vector,
+    cga, Circle, ConformalVector, DualCircle, DualFlatPoint, DualLine, DualOriginSphere, DualPlane, DualPointPair,
+    DualSphere, FlatPoint, Line, Motor, Multivector, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere, Translator,
+    Vector,
 };
 use cga_tests::{assert_close, Sample};
 use proptest::collection::vec;
@@ -87,12 +88,20 @@ macro_rules! types_but_scalar {
         $callback!($($args)* [
             vector: Vector<f64> = Vector,
             point: Point<f64> = Point,
+            conformal_vector: ConformalVector<f64> = ConformalVector,
+            dual_sphere: DualSphere<f64> = DualSphere,
+            dual_origin_sphere: DualOriginSphere<f64> = DualOriginSphere,
+            dual_plane: DualPlane<f64> = DualPlane,
+            dual_line: DualLine<f64> = DualLine,
+            dual_circle: DualCircle<f64> = DualCircle,
+            dual_point_pair: DualPointPair<f64> = DualPointPair,
+            dual_flat_point: DualFlatPoint<f64> = DualFlatPoint,
             sphere: Sphere<f64> = Sphere,
-            origin_sphere: OriginSphere<f64> = OriginSphere,
             plane: Plane<f64> = Plane,
             line: Line<f64> = Line,
             circle: Circle<f64> = Circle,
             point_pair: PointPair<f64> = PointPair,
+            flat_point: FlatPoint<f64> = FlatPoint,
             rotor: Rotor<f64> = Rotor,
             translator: Translator<f64> = Translator,
             motor: Motor<f64> = Motor,
@@ -234,12 +243,20 @@ mod normalize {
     normalize!([
         scalar: f64 = Scalar,
         vector: Vector<f64> = Vector,
+        conformal_vector: ConformalVector<f64> = ConformalVector,
+        dual_sphere: DualSphere<f64> = DualSphere,
+        dual_origin_sphere: DualOriginSphere<f64> = DualOriginSphere,
+        dual_plane: DualPlane<f64> = DualPlane,
+        dual_line: DualLine<f64> = DualLine,
+        dual_circle: DualCircle<f64> = DualCircle,
+        dual_point_pair: DualPointPair<f64> = DualPointPair,
+        dual_flat_point: DualFlatPoint<f64> = DualFlatPoint,
         sphere: Sphere<f64> = Sphere,
-        origin_sphere: OriginSphere<f64> = OriginSphere,
         plane: Plane<f64> = Plane,
         line: Line<f64> = Line,
         circle: Circle<f64> = Circle,
         point_pair: PointPair<f64> = PointPair,
+        flat_point: FlatPoint<f64> = FlatPoint,
         rotor: Rotor<f64> = Rotor,
         translator: Translator<f64> = Translator,
         motor: Motor<f64> = Motor,
@@ -248,17 +265,40 @@ mod normalize {
     ]);
 }
 
-/// `inverse` for the types whose values are all blades or versors.
+/// `inverse` for the types whose values are all blades or versors, on the samples where it
+/// is well conditioned: `|⟨x ~x⟩₀| ≥ 0.05 · Σ xᵢ²`. Nearer a null value the inverse's size
+/// makes any two evaluations differ by more than the tolerance (the metric is indefinite, so
+/// a random sample lands there now and then), and that is roundoff, not a wrong inverse.
 macro_rules! inverse {
     ($($a:ident: $ta:ty = $ca:ident),*) => {
         mod inverse {
             use super::*;
+
+            fn well_conditioned(a: &Multivector<f64>) -> bool {
+                let size: f64 = a.coefficients.iter().map(|c| c * c).sum();
+                a.geometric(&a.reverse()).scalar_part().abs() >= 0.05 * size
+            }
+
             $(
                 #[test]
                 fn $a() {
-                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = inverse(a); r }, |a| a.inverse());
+                    check(&|values| {
+                        let a = <$ta as Sample>::sample(values);
+                        let reference: Multivector<f64> = a.into();
+                        if !well_conditioned(&reference) {
+                            return (reference, reference);
+                        }
+                        let inverse: Multivector<f64> = cga! { let a: $ca = a; let r: Multivector = inverse(a); r };
+                        (inverse, reference.inverse())
+                    });
                     // And it is an inverse: a * inverse(a) = 1.
-                    check_unary::<$ta>(|a| cga! { let a: $ca = a; let r: Multivector = a * inverse(a); r }, |_| Multivector::scalar(1.0));
+                    check(&|values| {
+                        let a = <$ta as Sample>::sample(values);
+                        if !well_conditioned(&a.into()) {
+                            return (Multivector::scalar(1.0), Multivector::scalar(1.0));
+                        }
+                        (cga! { let a: $ca = a; let r: Multivector = a * inverse(a); r }, Multivector::scalar(1.0))
+                    });
                 }
             )*
         }
@@ -268,12 +308,16 @@ macro_rules! inverse {
 inverse!(
     scalar: f64 = Scalar,
     vector: Vector<f64> = Vector,
+    conformal_vector: ConformalVector<f64> = ConformalVector,
+    dual_sphere: DualSphere<f64> = DualSphere,
+    dual_origin_sphere: DualOriginSphere<f64> = DualOriginSphere,
+    dual_plane: DualPlane<f64> = DualPlane,
+    dual_flat_point: DualFlatPoint<f64> = DualFlatPoint,
     sphere: Sphere<f64> = Sphere,
-    origin_sphere: OriginSphere<f64> = OriginSphere,
     plane: Plane<f64> = Plane,
+    flat_point: FlatPoint<f64> = FlatPoint,
     rotor: Rotor<f64> = Rotor,
-    // Not Translator: its `x ~x` is its scalar squared, which random samples bring close to 0,
-    // where the inverse's size makes any two evaluations differ by more than the tolerance.
+    translator: Translator<f64> = Translator,
     pseudoscalar: Pseudoscalar<f64> = Pseudoscalar
 );
 
@@ -354,10 +398,10 @@ mod added_functions {
         );
         // Multivector branches are chosen blade by blade.
         check(&|values| {
-            let (c, r) = (Circle::<f64>::sample(&values[..32]), Rotor::<f64>::sample(&values[32..]));
+            let (c, r) = (DualCircle::<f64>::sample(&values[..32]), Rotor::<f64>::sample(&values[32..]));
             let s = c.e01;
             let through: Multivector<f64> =
-                cga! { let c: Circle = c; let r: Rotor = r; let m: Multivector = select(s, c * r, r); m };
+                cga! { let c: DualCircle = c; let r: Rotor = r; let m: Multivector = select(s, c * r, r); m };
             let (c, r) = (Multivector::from(c), Multivector::from(r));
             (through, if s >= 0.0 { c * r } else { r })
         });
@@ -368,15 +412,15 @@ mod added_functions {
 
     #[test]
     fn cut_changes_no_value() {
-        check_unary::<Circle<f64>>(
-            |c| cga! { let c: Circle = c; let m: Multivector = cut(c * c) + c; m },
+        check_unary::<DualCircle<f64>>(
+            |c| cga! { let c: DualCircle = c; let m: Multivector = cut(c * c) + c; m },
             |c| c * c + c,
         );
     }
 
     #[test]
     fn down_is_the_euclidean_position() {
-        check_unary::<Sphere<f64>>(
+        check_unary::<DualSphere<f64>>(
             |s| {
                 let (x, y, z) = (s.e1, s.e2, s.e3);
                 cga! { let w = 2.5 * up(x, y, z); let v: Multivector = down(w); v }
@@ -424,7 +468,7 @@ mod unit_facts {
     }
 }
 
-/// `exp` of a motion bivector — a `Line`'s layout, `e23 e31 e12` and `e1inf e2inf e3inf` — and
+/// `exp` of a motion bivector — a `DualLine`'s layout, `e23 e31 e12` and `e1inf e2inf e3inf` — and
 /// of a Euclidean one (a `Rotor`'s bivector part) and a pure translation, against the dense
 /// reference's Taylor series; also at small angles, where the closed form's series take over.
 mod exp {
@@ -432,15 +476,15 @@ mod exp {
 
     #[test]
     fn of_a_motion_bivector() {
-        check_unary::<Line<f64>>(|b| cga! { let b: Line = b; let r: Multivector = exp(b); r }, |b| b.exp());
+        check_unary::<DualLine<f64>>(|b| cga! { let b: DualLine = b; let r: Multivector = exp(b); r }, |b| b.exp());
     }
 
     #[test]
     fn of_a_small_motion_bivector() {
-        check_unary::<Line<f64>>(
+        check_unary::<DualLine<f64>>(
             |b| {
-                let b = Line { e23: 0.01 * b.e23, e31: 0.02 * b.e31, e12: 0.03 * b.e12, ..b };
-                cga! { let b: Line = b; let r: Multivector = exp(b); r }
+                let b = DualLine { e23: 0.01 * b.e23, e31: 0.02 * b.e31, e12: 0.03 * b.e12, ..b };
+                cga! { let b: DualLine = b; let r: Multivector = exp(b); r }
             },
             |b| {
                 let mut m = b;

@@ -1,6 +1,6 @@
-use cga_core::{cga, Sphere};
+use cga_core::{cga, DualSphere};
 
 fn main() {
-    let s = Sphere::new(1.0f64, 0.0, 0.0, 0.5);
-    let _: f64 = cga! { let a: Sphere = s; let b: Plane = s; a << b };
+    let s = DualSphere::new(1.0f64, 0.0, 0.0, 0.5);
+    let _: f64 = cga! { let a: DualSphere = s; let b: DualPlane = s; a << b };
 }

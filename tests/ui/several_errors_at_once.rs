@@ -6,7 +6,7 @@ fn main() {
     let _: Rotor<f64> = cga! {
         let a: Vector = x * e12;
         let b = norm(y * e7);
-        let c: Line = y * e1;
+        let c: DualLine = y * e1;
         a + b + c
     };
 }

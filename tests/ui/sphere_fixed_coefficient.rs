@@ -1,7 +1,7 @@
-use cga_core::{cga, Sphere};
+use cga_core::{cga, DualSphere};
 
 fn main() {
     let (x, y, z) = (1.0f64, 2.0, 3.0);
-    // A Sphere has e0 = 1; twice a point does not.
-    let _: Sphere<f64> = cga! { let s: Sphere = 2.0 * up(x, y, z); s };
+    // A DualSphere has e0 = 1; twice a point does not.
+    let _: DualSphere<f64> = cga! { let s: DualSphere = 2.0 * up(x, y, z); s };
 }
