@@ -68,6 +68,57 @@ pub use cga_macros::cga;
 /// not exist. See [`Expansion`].
 pub use cga_macros::cga_expansion;
 
+/// GA helper functions written once and called inside other blocks, expanded inline at each
+/// call (never called at run time), so the optimiser sees through them.
+///
+/// `cga_module! { mod name { … } }` holds `fn` helpers — every parameter and the result
+/// typed with a `cga!` type, the body a block — and `use other;` of modules whose helpers
+/// they call. A block calls them after `use name;` (several `use`s, modules using modules and
+/// a module reached twice are fine). It defines:
+///
+/// - `macro_rules! name`, which pastes the helpers into the block (`#[macro_export]`ed for a
+///   `pub mod`; in its own crate it is visible after the definition, as any `macro_rules!`);
+/// - a Rust module `name` with each helper as a generic function `name::helper<T: Scalar>`,
+///   which also checks every helper where it is written.
+///
+/// A call checks its arguments against the parameters' types and its value against the result
+/// type; a helper sees only its parameters, its `let`s, blades and other helpers. Recursion is
+/// a compile error on the call that closes the cycle, and errors inside a helper point at the
+/// helper's line. A block can also define helpers of its own as `fn` items.
+///
+/// ```
+/// use cga_core::{cga, cga_module, Point, Vector};
+///
+/// cga_module! {
+///     /// Spheres through four points.
+///     mod spheres {
+///         /// The direct sphere through four points.
+///         fn sphere_through(a: Point, b: Point, c: Point, d: Point) -> Sphere {
+///             a ^ b ^ c ^ d
+///         }
+///         /// A direct sphere's centre: its dual's position.
+///         fn centre(s: Sphere) -> Vector {
+///             down(dual(s))
+///         }
+///     }
+/// }
+///
+/// let [a, b, c, d] = [[2.0f64, 1.0, 1.0], [1.0, 2.0, 1.0], [1.0, 1.0, 2.0], [0.0, 1.0, 1.0]]
+///     .map(|p| Point::from(glam::DVec3::from(p)));
+/// let centre: Vector<f64> = cga! {
+///     use spheres;
+///     let a: Point = a;
+///     let b: Point = b;
+///     let c: Point = c;
+///     let d: Point = d;
+///     centre(sphere_through(a, b, c, d))
+/// };
+/// assert!(glam::DVec3::from(centre).abs_diff_eq(glam::DVec3::ONE, 1e-12));
+/// // The same helpers as Rust functions:
+/// assert_eq!(spheres::centre(spheres::sphere_through(a, b, c, d)), centre);
+/// ```
+pub use cga_macros::cga_module;
+
 #[doc(hidden)]
 pub use cga_macros::__layouts;
 

@@ -6,11 +6,12 @@ use quote::ToTokens;
 
 /// Collects every error of the block instead of stopping at the first.
 #[derive(Default)]
-pub struct Errors(Option<syn::Error>);
+pub struct Errors(Option<syn::Error>, usize);
 
 impl Errors {
     /// Adds an error.
     pub fn push(&mut self, error: syn::Error) {
+        self.1 += 1;
         match &mut self.0 {
             Some(all) => all.combine(error),
             None => self.0 = Some(error),
@@ -20,6 +21,11 @@ impl Errors {
     /// Adds an error on `tokens`' span.
     pub fn spanned(&mut self, tokens: impl ToTokens, message: impl std::fmt::Display) {
         self.push(syn::Error::new_spanned(tokens, message));
+    }
+
+    /// How many were found.
+    pub fn len(&self) -> usize {
+        self.1
     }
 
     /// Whether none was found.

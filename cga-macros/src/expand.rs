@@ -14,7 +14,7 @@ use crate::errors::Errors;
 use crate::functions::{self, Builtin, ScalarFunction};
 use crate::identity;
 use crate::infer;
-use crate::parse::{BinaryOp, Block, Expr, ExprKind};
+use crate::parse::{BinaryOp, Block, Expr, ExprKind, Helper, Let};
 use crate::polynomial::{Atom, AtomId, Atoms, Monomial, Polynomial, Rational};
 use crate::types::{self, NamedType};
 
@@ -69,7 +69,7 @@ enum Binding {
     Poisoned,
 }
 
-struct Expander {
+struct Expander<'a> {
     atoms: Atoms,
     inputs: Vec<Input>,
     /// Input index by the Rust text of its argument.
@@ -78,6 +78,12 @@ struct Expander {
     errors: Errors,
     /// See [`Expansion::choices`].
     choices: Vec<String>,
+    /// The block's helper functions by name.
+    helpers: HashMap<String, &'a Helper>,
+    /// The helpers being expanded, outermost first (a name met again is recursion).
+    calls: Vec<String>,
+    /// Helpers whose body had errors: reported at the first call, silent after.
+    failed_helpers: Vec<String>,
 }
 
 /// `up(x) = x + ½|x|² einf + e0`.
@@ -104,6 +110,18 @@ fn reads(expr: &Expr, name: &str) -> usize {
     }
 }
 
+/// How often `name` is read by `statements` and then `tail`, up to a `let` that rebinds it.
+fn uses_after(name: &str, statements: &[Let], tail: &[Expr]) -> usize {
+    let mut count = 0;
+    for later in statements {
+        count += reads(&later.value, name);
+        if later.name == name {
+            return count;
+        }
+    }
+    count + tail.iter().map(|t| reads(t, name)).sum::<usize>()
+}
+
 /// Evaluates a parsed block.
 pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
     let mut expander = Expander {
@@ -113,53 +131,21 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
         bindings: HashMap::new(),
         errors: Errors::default(),
         choices: Vec::new(),
+        helpers: HashMap::new(),
+        calls: Vec::new(),
+        failed_helpers: Vec::new(),
     };
-    // How often each name is read after its `let` (a later `let` of the same name starts anew).
-    let uses: Vec<usize> = block
-        .statements
-        .iter()
-        .enumerate()
-        .map(|(i, statement)| {
-            let name = statement.name.to_string();
-            let mut count = 0;
-            for later in &block.statements[i + 1..] {
-                count += reads(&later.value, &name);
-                if later.name == statement.name {
-                    return count;
-                }
-            }
-            count + block.tail.iter().map(|t| reads(t, &name)).sum::<usize>()
-        })
-        .collect();
-    for (statement, &uses) in block.statements.iter().zip(&uses) {
-        let name = statement.name.to_string();
-        if !matches!(blade::lookup(&name), Lookup::NotABlade) {
-            expander.errors.spanned(&statement.name, format!("`{name}` is a blade name and cannot be rebound"));
+    for helper in &block.helpers {
+        let name = helper.name.to_string();
+        if functions::lookup(&name).is_some() {
+            expander
+                .errors
+                .spanned(&helper.name, format!("`{name}` is a built-in cga! function; name the helper otherwise"));
             continue;
         }
-        let binding = match expander.evaluate_let(statement.ty.as_ref(), &statement.value) {
-            // Large coefficients are named once, here, so every later use shares the temporaries.
-            Binding::Value { value, ty } => {
-                let value = expander.value_numbered(&name, value);
-                // A value read once gains nothing from naming its two-term sums: its one use
-                // expands them, and the chain is shorter so (the ik block's elbow direction:
-                // named, the f32 solve took 34 ns instead of 31).
-                let terms = if uses <= 1 { ONCE_TERMS } else { LET_TERMS };
-                let (value, named) = expander.bounded(value, terms);
-                if !named.is_empty() {
-                    expander.choices.push(format!(
-                        "`{name}`: the sum{} in {} named (computed once, then multiplied as a number)",
-                        if named.len() == 1 { "" } else { "s" },
-                        named.join(" ")
-                    ));
-                }
-                expander.learn_null_fact(&name, &value);
-                Binding::Value { value, ty }
-            }
-            Binding::Poisoned => Binding::Poisoned,
-        };
-        expander.bindings.insert(name, binding);
+        expander.helpers.insert(name, helper);
     }
+    expander.statements(&block.statements, &block.tail, "");
     let mut outputs = Vec::new();
     for value in &block.tail {
         if let Some(output) = expander.evaluate_tail(value) {
@@ -175,7 +161,140 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
     Ok(Expansion { atoms, inputs, outputs, tuple: block.tail.len() > 1, choices })
 }
 
-impl Expander {
+impl<'a> Expander<'a> {
+    /// Binds a block's (or a helper body's) `let`s in order; `scope` prefixes the names in
+    /// the reported choices (`helper::name`).
+    fn statements(&mut self, statements: &[Let], tail: &[Expr], scope: &str) {
+        for (i, statement) in statements.iter().enumerate() {
+            let name = statement.name.to_string();
+            if !matches!(blade::lookup(&name), Lookup::NotABlade) {
+                self.errors.spanned(&statement.name, format!("`{name}` is a blade name and cannot be rebound"));
+                continue;
+            }
+            let binding = self.evaluate_let(statement.ty.as_ref(), &statement.value);
+            let uses = uses_after(&name, &statements[i + 1..], tail);
+            self.bind(name, binding, uses, scope);
+        }
+    }
+
+    /// Binds a name to a `let`'s value (or a helper's parameter to its argument), named and
+    /// reduced as every `let` is.
+    fn bind(&mut self, name: String, binding: Binding, uses: usize, scope: &str) {
+        let shown = format!("{scope}{name}");
+        let binding = match binding {
+            // Large coefficients are named once, here, so every later use shares the temporaries.
+            Binding::Value { value, ty } => {
+                let value = self.value_numbered(&shown, value);
+                // A value read once gains nothing from naming its two-term sums: its one use
+                // expands them, and the chain is shorter so (the ik block's elbow direction:
+                // named, the f32 solve took 34 ns instead of 31).
+                let terms = if uses <= 1 { ONCE_TERMS } else { LET_TERMS };
+                let (value, named) = self.bounded(value, terms);
+                if !named.is_empty() {
+                    self.choices.push(format!(
+                        "`{shown}`: the sum{} in {} named (computed once, then multiplied as a number)",
+                        if named.len() == 1 { "" } else { "s" },
+                        named.join(" ")
+                    ));
+                }
+                self.learn_null_fact(&shown, &value);
+                Binding::Value { value, ty }
+            }
+            Binding::Poisoned => Binding::Poisoned,
+        };
+        self.bindings.insert(name, binding);
+    }
+
+    /// A call of a helper: its arguments checked against its parameters' types, its body
+    /// evaluated in a scope of its own (the parameters, its `let`s, blades and other helpers),
+    /// its value checked against its result type. Errors in the body point into the helper.
+    fn call_helper(&mut self, helper: &'a Helper, arguments: &[Expr], call: &Expr) -> Option<Multivector> {
+        let name = helper.name.to_string();
+        if let Some(start) = self.calls.iter().position(|c| *c == name) {
+            let cycle: Vec<&str> = self.calls[start..].iter().map(String::as_str).chain([name.as_str()]).collect();
+            self.errors.spanned(
+                &call.tokens,
+                format!(
+                    "`{name}` calls itself ({}): a helper is expanded inline at compile time, so the \
+                     recursion would never end; write the steps out, or loop in Rust around the block",
+                    cycle.join(" → ")
+                ),
+            );
+            return None;
+        }
+        if self.failed_helpers.contains(&name) {
+            return None; // its errors are reported once, at the first call
+        }
+        if arguments.len() != helper.parameters.len() {
+            let parameters: Vec<String> = helper.parameters.iter().map(|(p, ty)| format!("{p}: {ty}")).collect();
+            self.errors.spanned(
+                &call.tokens,
+                format!(
+                    "`{name}` takes {} argument(s) ({}), but {} were given",
+                    parameters.len(),
+                    parameters.join(", "),
+                    arguments.len()
+                ),
+            );
+            return None;
+        }
+        let mut scope = Vec::new();
+        let mut complete = true;
+        for ((parameter, ty), argument) in helper.parameters.iter().zip(arguments) {
+            let value = self.evaluate(argument);
+            let Some(named) = types::named_type(&ty.to_string()) else {
+                self.errors.spanned(ty, format!("unknown cga! type `{ty}`"));
+                complete = false;
+                continue;
+            };
+            let Some(value) = value else {
+                complete = false;
+                continue;
+            };
+            if let Err(message) = infer::check_typed_let(named, &value, &self.atoms) {
+                self.errors.spanned(&argument.tokens, format!("`{name}`'s parameter `{parameter}`: {message}"));
+                complete = false;
+            }
+            scope.push((parameter.to_string(), Binding::Value { value, ty: Some(named) }));
+        }
+        if !complete {
+            return None;
+        }
+        let errors_before = self.errors.len();
+        let outer = std::mem::take(&mut self.bindings);
+        self.calls.push(name.clone());
+        let prefix = format!("{name}::");
+        let body = &helper.body;
+        // A parameter is a `let` of its argument: named and reduced the same way, so a call
+        // costs what its body written inline costs.
+        for (parameter, binding) in scope {
+            let uses = uses_after(&parameter, &body.statements, &body.tail);
+            self.bind(parameter, binding, uses, &prefix);
+        }
+        self.statements(&body.statements, &body.tail, &prefix);
+        let result = self.evaluate(&helper.body.tail[0]);
+        self.calls.pop();
+        self.bindings = outer;
+        let result = match (result, types::named_type(&helper.output.to_string())) {
+            (Some(result), Some(output)) => match infer::check_typed_let(output, &result, &self.atoms) {
+                Ok(()) => Some(result),
+                Err(message) => {
+                    self.errors.spanned(&helper.body.tail_tokens, format!("the value of `{name}`: {message}"));
+                    None
+                }
+            },
+            (_, None) => {
+                self.errors.spanned(&helper.output, format!("unknown cga! type `{}`", helper.output));
+                None
+            }
+            (None, _) => None,
+        };
+        if self.errors.len() > errors_before {
+            self.failed_helpers.push(name);
+        }
+        result
+    }
+
     fn evaluate_let(&mut self, ty: Option<&Ident>, value: &Expr) -> Binding {
         let Some(ty) = ty else {
             return match self.evaluate(value) {
@@ -237,6 +356,16 @@ impl Expander {
     /// Registers (or finds) a Rust input and returns its symbolic value.
     fn input(&mut self, argument: TokenStream, ident: Option<&Ident>, ty: &'static NamedType) -> Option<Multivector> {
         let key = argument.to_string();
+        if let Some(helper) = self.calls.last() {
+            self.errors.spanned(
+                &argument,
+                format!(
+                    "the helper `{helper}` reads `{key}`, which is not one of its parameters: a helper sees \
+                     its parameters, its `let`s, blades and other helpers; pass `{key}` in as a parameter"
+                ),
+            );
+            return None;
+        }
         let index = match self.input_index.get(&key) {
             Some(&index) => {
                 let existing = self.inputs[index].ty;
@@ -577,6 +706,9 @@ impl Expander {
 
     fn call(&mut self, name: &Ident, arguments: &[Expr], call: &Expr) -> Option<Multivector> {
         let function = name.to_string();
+        if let Some(&helper) = self.helpers.get(&function) {
+            return self.call_helper(helper, arguments, call);
+        }
         let Some(row) = functions::lookup(&function) else {
             let hint = match function.as_str() {
                 "meet" => " (the meet is the operator `a & b`)",

@@ -35,6 +35,7 @@ mod expand;
 mod functions;
 mod identity;
 mod infer;
+mod modules;
 mod optimise;
 mod parse;
 mod polynomial;
@@ -63,12 +64,15 @@ fn guarded(input: TokenStream) -> Result<emit::Emitted, syn::Error> {
 
 /// The errors as `compile_error!`s in a block of type `!`, so several errors can stand in
 /// expression position and no type error follows them.
-fn compile_errors(error: &syn::Error) -> TokenStream {
+pub(crate) fn compile_errors(error: &syn::Error) -> TokenStream {
     let errors = error.to_compile_error();
     quote!({ #errors ::core::unreachable!() })
 }
 
 fn expand_cga(input: TokenStream) -> TokenStream {
+    if let Some(pasting) = modules::dispatch(&input, quote!(::cga_core::cga)) {
+        return pasting;
+    }
     match guarded(input) {
         Ok(emitted) => emitted.tokens,
         Err(error) => compile_errors(&error),
@@ -76,6 +80,9 @@ fn expand_cga(input: TokenStream) -> TokenStream {
 }
 
 fn expand_cga_expansion(input: TokenStream) -> TokenStream {
+    if let Some(pasting) = modules::dispatch(&input, quote!(::cga_core::cga_expansion)) {
+        return pasting;
+    }
     match guarded(input) {
         Ok(emit::Emitted { source, choices, operations, .. }) => {
             let optimise::OperationCount {
@@ -122,6 +129,18 @@ pub fn cga(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
 #[proc_macro]
 pub fn cga_expansion(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     expand_cga_expansion(input.into()).into()
+}
+
+/// GA helper functions shared between blocks: `cga_module! { pub mod name { fn … } }`.
+///
+/// A block calls them after `use name;`; each call is expanded inline. Each helper is also a
+/// generic Rust function `name::helper`. See the `cga-core` crate for the reference.
+#[proc_macro]
+pub fn cga_module(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    match modules::cga_module(input.into()) {
+        Ok(tokens) => tokens.into(),
+        Err(error) => error.to_compile_error().into(),
+    }
 }
 
 /// The named types' field layouts as `&[(type, &[field])]`, for `cga-core`'s agreement test.
@@ -215,6 +234,10 @@ mod never_panics {
         "'a",
         "\"s\"",
         "1e400",
+        "fn",
+        "->",
+        "use",
+        "f",
     ];
 
     fn expand(source: &str) -> Result<(), String> {
@@ -273,6 +296,25 @@ mod never_panics {
             "let w = unit(z * e1 + q * e2 + p * e3); let v = unit(x * e1 + y * e2 + z * e3, p); v",
             "let v = unit(x * e1 + x * e2 + z * e3); v",
             "let v = unit(x * e1 + y * e2 + z * e3, z); v",
+            // Helpers, well and badly formed.
+            "fn f(a: Scalar) -> Scalar { a * a } f(x) + f(f(y))",
+            "fn f(a: Scalar) -> Scalar { f(a) } f(x)",
+            "fn f(a: Scalar) -> Scalar { g(a) } fn g(b: Scalar) -> Scalar { f(b) } f(x) + g(x)",
+            "fn f(a: Scalar) -> Scalar { let b = a; } f(x)",
+            "fn f(a: Scalar) -> Scalar { (a, a) } f(x)",
+            "fn f(a: Scalar) -> Scalar { a } fn f(a: Scalar) -> Scalar { a + 1 } f(x)",
+            "fn f(a: Scalar) -> Scalar { a } fn f(a: Scalar) -> Scalar { a } f(x)",
+            "fn dual(a: Scalar) -> Scalar { a } dual(x)",
+            "fn f(a: Nope) -> Scalar { a } f(x)",
+            "fn f(a: Scalar) -> Nope { a } f(x)",
+            "fn f(a: Scalar) { a } f(x)",
+            "fn f(self) -> Scalar { 1 } f()",
+            "fn f<T>(a: T) -> Scalar { a } x",
+            "fn f(a: Point) -> Vector { a } f(e1)",
+            "fn f(a: Scalar) -> Scalar { fn g() -> Scalar { 1 } a } f(x)",
+            "fn f(a: Scalar) -> Scalar { y * a } f(x) + f(x)",
+            "use g; x",
+            "use g as _; x",
         ] {
             expand(source).unwrap();
         }

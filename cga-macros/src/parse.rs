@@ -4,18 +4,32 @@
 use proc_macro2::TokenStream;
 use quote::ToTokens;
 use syn::parse::{Parse, ParseStream};
-use syn::{BinOp, Expr as RustExpr, Ident, Lit, Pat, Stmt, Type, UnOp};
+use syn::{BinOp, Expr as RustExpr, Ident, Item, ItemFn, Lit, Pat, Stmt, Type, UnOp};
 
 use crate::errors::Errors;
 use crate::polynomial::Rational;
 
-/// A whole `cga!` block.
+/// A whole `cga!` block (or a helper's body).
 pub struct Block {
+    /// The helper functions it defines (`fn` items, its own or pasted by `use module;`).
+    pub helpers: Vec<Helper>,
     pub statements: Vec<Let>,
     /// The values of the block; more than one for a tuple tail.
     pub tail: Vec<Expr>,
     /// The tail as written, for errors about the block's value.
     pub tail_tokens: TokenStream,
+}
+
+/// A helper function, `fn name(a: Type, …) -> Type { lets; value }`: expanded inline at each
+/// call, so the optimiser sees through it.
+pub struct Helper {
+    pub name: Ident,
+    pub parameters: Vec<(Ident, Ident)>,
+    pub output: Ident,
+    pub body: Block,
+    /// The definition as written, to tell one definition pasted twice (a module reached by
+    /// two `use`s) from two different definitions of one name.
+    pub text: String,
 }
 
 /// `let name = value;` or `let name: Type = value;`.
@@ -62,7 +76,8 @@ pub enum BinaryOp {
     Divide,
 }
 
-struct RawBlock(Vec<Stmt>);
+/// A block's statements, as `syn` parses a function body.
+pub struct RawBlock(pub Vec<Stmt>);
 
 impl Parse for RawBlock {
     fn parse(input: ParseStream) -> syn::Result<Self> {
@@ -72,15 +87,27 @@ impl Parse for RawBlock {
 
 /// Parses a block, reporting every unsupported form found.
 pub fn parse_block(tokens: TokenStream) -> Result<Block, syn::Error> {
-    let RawBlock(statements) = syn::parse2(tokens.clone())?;
+    let RawBlock(statements) = syn::parse2(tokens)?;
     let mut errors = Errors::default();
+    match parse_statements(statements, true, &mut errors) {
+        Some(block) => errors.into_result().map(|()| block),
+        None => Err(errors.with(syn::Error::new(
+            proc_macro2::Span::call_site(),
+            "a cga! block needs a value: end it with an expression (no semicolon), such as `c_e` or `(qs, qe)`",
+        ))),
+    }
+}
+
+/// The statements of a block or, with `top_level` false, of a helper's body.
+fn parse_statements(statements: Vec<Stmt>, top_level: bool, errors: &mut Errors) -> Option<Block> {
+    let mut helpers: Vec<Helper> = Vec::new();
     let mut lets = Vec::new();
     let mut tail = None;
     let count = statements.len();
     for (position, statement) in statements.into_iter().enumerate() {
         match statement {
             Stmt::Local(local) => {
-                if let Some(parsed) = parse_let(local, &mut errors) {
+                if let Some(parsed) = parse_let(local, errors) {
                     lets.push(parsed);
                 }
             }
@@ -90,27 +117,114 @@ pub fn parse_block(tokens: TokenStream) -> Result<Block, syn::Error> {
                 "an expression statement does nothing in cga!: bind it with `let name = …;` or make it \
                  the block's last expression, without a semicolon",
             ),
-            Stmt::Item(item) => errors.spanned(item, "items are not part of a cga! block: define them outside it"),
+            Stmt::Item(Item::Fn(function)) if top_level => {
+                let Some(helper) = parse_helper(function, errors) else { continue };
+                match helpers.iter().find(|h| h.name == helper.name) {
+                    // The same module reached twice pastes the same definition twice.
+                    Some(existing) if existing.text == helper.text => {}
+                    Some(_) => errors
+                        .spanned(&helper.name, format!("the helper `{}` is defined twice, differently", helper.name)),
+                    None => helpers.push(helper),
+                }
+            }
+            Stmt::Item(Item::Fn(function)) => errors.spanned(
+                function.sig.fn_token,
+                "a helper cannot define helpers: define this one beside it, in the block or the module",
+            ),
+            // `use module as _;` marks a module already pasted (see `modules`).
+            Stmt::Item(Item::Use(item)) if top_level && crate::modules::is_marker(&item) => {}
+            Stmt::Item(item) => errors.spanned(
+                item,
+                "this item is not part of a cga! block: a block holds `fn` helpers, `use module;` of a \
+                 cga_module!, `let`s and a value",
+            ),
             Stmt::Macro(mac) => {
                 errors.spanned(mac, "macros are not part of a cga! block: compute the value before the block")
             }
         }
     }
-    let Some(tail_expr) = tail else {
-        return Err(errors.with(syn::Error::new(
-            proc_macro2::Span::call_site(),
-            "a cga! block needs a value: end it with an expression (no semicolon), such as `c_e` or `(qs, qe)`",
-        )));
-    };
+    let tail_expr = tail?;
     let tail_tokens = tail_expr.to_token_stream();
     let tail = match tail_expr {
-        RustExpr::Tuple(tuple) if !tuple.elems.is_empty() => {
-            tuple.elems.into_iter().filter_map(|e| parse_expr(e, &mut errors)).collect()
+        RustExpr::Tuple(tuple) if !tuple.elems.is_empty() && top_level => {
+            tuple.elems.into_iter().filter_map(|e| parse_expr(e, errors)).collect()
         }
-        other => parse_expr(other, &mut errors).into_iter().collect(),
+        RustExpr::Tuple(tuple) if !tuple.elems.is_empty() => {
+            errors.spanned(tuple, "a helper returns one value, not a tuple: write one helper per value");
+            Vec::new()
+        }
+        other => parse_expr(other, errors).into_iter().collect(),
     };
-    errors.into_result()?;
-    Ok(Block { statements: lets, tail, tail_tokens })
+    Some(Block { helpers, statements: lets, tail, tail_tokens })
+}
+
+/// `fn name(a: Type, …) -> Type { … }`: every parameter and the value typed, so each call
+/// checks its arguments and its result, and the module's Rust functions have signatures.
+pub fn parse_helper(function: ItemFn, errors: &mut Errors) -> Option<Helper> {
+    let text = function.to_token_stream().to_string();
+    let ItemFn { attrs, sig, block, .. } = function;
+    let mut well_formed = true;
+    for attribute in attrs.iter().filter(|a| !a.path().is_ident("doc")) {
+        errors.spanned(attribute, "a cga! helper takes no attributes but doc comments");
+        well_formed = false;
+    }
+    if let Some(token) = sig
+        .constness
+        .as_ref()
+        .map(ToTokens::to_token_stream)
+        .or_else(|| sig.asyncness.as_ref().map(ToTokens::to_token_stream))
+        .or_else(|| sig.unsafety.as_ref().map(ToTokens::to_token_stream))
+    {
+        errors.spanned(token, "a cga! helper is a plain `fn`: it is expanded inline, never called at run time");
+        well_formed = false;
+    }
+    if !sig.generics.params.is_empty() || sig.generics.where_clause.is_some() {
+        errors.spanned(&sig.generics, "a cga! helper has no generics: the scalar type is the calling block's");
+        well_formed = false;
+    }
+    let mut parameters = Vec::new();
+    for input in &sig.inputs {
+        let parameter = match input {
+            syn::FnArg::Typed(typed) => match &*typed.pat {
+                Pat::Ident(binding) if binding.by_ref.is_none() && binding.mutability.is_none() => {
+                    parse_type((*typed.ty).clone(), errors).map(|ty| (binding.ident.clone(), ty))
+                }
+                other => {
+                    errors.spanned(other, "a helper's parameter is a plain name: `name: Type`");
+                    None
+                }
+            },
+            syn::FnArg::Receiver(receiver) => {
+                errors.spanned(receiver, "a cga! helper is a function, not a method: no `self`");
+                None
+            }
+        };
+        match parameter {
+            Some(parameter) => parameters.push(parameter),
+            None => well_formed = false,
+        }
+    }
+    let output = match &sig.output {
+        syn::ReturnType::Type(_, ty) => parse_type((**ty).clone(), errors),
+        syn::ReturnType::Default => {
+            errors.spanned(
+                &sig.ident,
+                format!("name the type `{}` returns: `fn {}(…) -> Type`, checked at every call", sig.ident, sig.ident),
+            );
+            None
+        }
+    };
+    let body = parse_statements(block.stmts, false, errors);
+    if body.is_none() {
+        errors.push(syn::Error::new(
+            block.brace_token.span.close(),
+            format!("the helper `{}` needs a value: end its body with an expression (no semicolon)", sig.ident),
+        ));
+    }
+    if !well_formed || body.as_ref().is_some_and(|b| b.tail.len() != 1) {
+        return None;
+    }
+    Some(Helper { name: sig.ident, parameters, output: output?, body: body?, text })
 }
 
 fn parse_let(local: syn::Local, errors: &mut Errors) -> Option<Let> {
@@ -143,7 +257,7 @@ fn parse_let(local: syn::Local, errors: &mut Errors) -> Option<Let> {
     Some(Let { name, ty, value })
 }
 
-fn parse_type(ty: Type, errors: &mut Errors) -> Option<Ident> {
+pub fn parse_type(ty: Type, errors: &mut Errors) -> Option<Ident> {
     if let Type::Path(path) = &ty {
         if path.qself.is_none() && path.path.segments.len() == 1 {
             let segment = &path.path.segments[0];
