@@ -34,6 +34,12 @@ pub trait Scalar:
     fn cos(self) -> Self;
     /// The angle of the point `(x, self)`, in `[−π, π]` (Rust's `self.atan2(x)`).
     fn atan2(self, x: Self) -> Self;
+    /// `e` to the power `self` (`exp` of a boost or dilation's generator computes `cosh` and
+    /// `sinh` from it).
+    fn exp(self) -> Self;
+    /// The difference between 1 and the next larger value (`f64::EPSILON`): `exp` of a
+    /// general bivector chooses between two formulas by the precision.
+    fn epsilon() -> Self;
     /// The larger of two values (the other one if either is NaN, as `f64::max`).
     fn max(self, other: Self) -> Self;
     /// The smaller of two values (the other one if either is NaN, as `f64::min`).
@@ -72,6 +78,14 @@ macro_rules! float_scalar {
             #[inline(always)]
             fn atan2(self, x: Self) -> Self {
                 <$t>::atan2(self, x)
+            }
+            #[inline(always)]
+            fn exp(self) -> Self {
+                <$t>::exp(self)
+            }
+            #[inline(always)]
+            fn epsilon() -> Self {
+                <$t>::EPSILON
             }
             #[inline(always)]
             fn max(self, other: Self) -> Self {
@@ -134,6 +148,14 @@ macro_rules! wide_scalar {
             #[inline(always)]
             fn atan2(self, x: Self) -> Self {
                 wide::$lanes::atan2(self, x)
+            }
+            #[inline(always)]
+            fn exp(self) -> Self {
+                wide::$lanes::exp(self)
+            }
+            #[inline(always)]
+            fn epsilon() -> Self {
+                wide::$lanes::splat($t::EPSILON)
             }
             #[inline(always)]
             fn max(self, other: Self) -> Self {

@@ -788,24 +788,7 @@ impl<'a> Expander<'a> {
             Builtin::Scalar(ScalarFunction::Select) => {
                 // The condition is a scalar; the branches any values, chosen blade by blade.
                 let c = self.scalar_argument(&x, "the condition of `select`", argument)?;
-                let (a, b) = (&values[1], &values[2]);
-                let masks: std::collections::BTreeSet<u8> = a.terms().chain(b.terms()).map(|(m, _)| m).collect();
-                let mut chosen = Vec::new();
-                for mask in masks {
-                    let (a, b) = (a.coefficient(mask), b.coefficient(mask));
-                    chosen.push((
-                        mask,
-                        match c.as_constant() {
-                            Some(c) if c.is_negative() => b,
-                            Some(_) => a,
-                            None if a == b => a,
-                            None => Polynomial::atom(
-                                self.atoms.intern(Atom::Call(ScalarFunction::Select, vec![c.clone(), a, b])),
-                            ),
-                        },
-                    ));
-                }
-                Multivector::from_terms(chosen)
+                self.select_values(&c, &values[1], &values[2])
             }
             Builtin::Scalar(extremum @ (ScalarFunction::Max | ScalarFunction::Min)) => {
                 let a = self.scalar_argument(&x, &format!("`{function}`"), argument)?;
@@ -850,7 +833,7 @@ impl<'a> Expander<'a> {
                 }
                 self.divide(x, norm, argument)?
             }
-            Builtin::Exp => self.exp(&x, argument)?,
+            Builtin::Exp | Builtin::Scalar(ScalarFunction::Exp) => self.exp(&x, argument)?,
             Builtin::Inverse => {
                 let square = self.product(x.clone(), x.reverse(), Product::Geometric);
                 let Some(norm) = square.as_scalar() else {
@@ -875,59 +858,218 @@ impl<'a> Expander<'a> {
             }
             // Answered above, from its unevaluated arguments (k must be a literal).
             Builtin::Grade => return None,
+            // Internal (`exp`'s tolerance): no row of the table names it.
+            Builtin::Scalar(ScalarFunction::Epsilon) => return None,
         })
     }
 
-    /// `exp(B)` of a bivector `B = B_e + einf ∧ t` (a Euclidean rotation part and a
-    /// translation part; no `e0` blades), in closed form. With `θ² = −B_e²` and
-    /// `Q = ⟨B²⟩₄ = 2 B_e ∧ einf ∧ t` — nilpotent and commuting with `B`, so that
-    /// `B² = −θ² + Q` behaves as a dual number — the series `cos φ + B sin φ/φ` at
-    /// `φ² = θ² − Q` is
+    /// `exp(x)`: of a scalar, `eˣ`; of a bivector `B`, in closed form from its decomposition
+    /// into commuting parts `B = b₁ + b₂` (`b₁b₂ = b₂b₁`, each `bᵢ² = λᵢ` a scalar, so
+    /// `exp(bᵢ) = C(λᵢ) + S(λᵢ) bᵢ` with `C(λ) = cosh √λ = cos √−λ` and
+    /// `S(λ) = sinh √λ/√λ = sin √−λ/√−λ`). With `σ = ⟨B²⟩₀` and `W = ⟨B²⟩₄ = 2 b₁b₂`:
     ///
-    /// `exp(B) = cos θ + ½Q s(θ) + B (s(θ) − ½Q g(θ))`, `s = sin θ/θ`,
-    /// `g = (θ cos θ − sin θ)/θ³`,
+    /// - `W² = 0` (one part null, or `B` simple — rotations, translations, screws, boosts,
+    ///   dilations, transversions): `λ = σ, 0`, and
+    ///   `exp(B) = C(σ) + S(σ)(B + ½W) + G(σ) ½WB`, `G = (C − S)/λ`;
+    /// - two rotations (`σ < 0 < W²`): from the sum and difference angles, with no division by
+    ///   their difference, so an isoclinic rotation is no special case (see the code);
+    /// - otherwise (at most one part is a boost, so `λ₁ − λ₂` is at least `|σ|`)
+    ///   `λ₁,₂ = ½(σ ± √(σ² − W²))`, `b₁ = (λ₁B − ½WB)/(λ₁ − λ₂)`, `b₂ = B − b₁`,
+    ///   `exp(B) = exp(b₁) exp(b₂)`; where `|W²| ≤ ε σ²` at run time (a translation through a
+    ///   general bivector's layout) the one-null formula.
     ///
-    /// `s` and `g` from their Taylor series near θ = 0 (a `select`), so `exp` of a small
-    /// rotation is never 0/0. A `B_e` that is exactly 0 gives the translator `1 + B`.
+    /// Each function is its Taylor series near 0 (a `select`), so nothing is 0/0; where the
+    /// sign of `λ` is known (a Euclidean rotation's `−θ²`, a dilation's `t²`) only that
+    /// branch is computed.
     fn exp(&mut self, b: &Multivector, argument: &Expr) -> Option<Multivector> {
-        if let Some((mask, _)) = b.terms().find(|&(mask, _)| mask.count_ones() != 2) {
+        if let Some(x) = b.as_scalar() {
+            return Some(Multivector::scalar(match x.as_constant() {
+                Some(c) if c.is_zero() => Polynomial::constant(Rational::ONE),
+                _ => Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Exp, x))),
+            }));
+        }
+        if b.terms().any(|(mask, _)| mask.count_ones() != 2) {
+            let grades: std::collections::BTreeSet<u32> = b.terms().map(|(mask, _)| mask.count_ones()).collect();
+            let grades: Vec<String> = grades.iter().map(u32::to_string).collect();
             self.errors.spanned(
                 &argument.tokens,
                 format!(
-                    "`exp` needs a bivector (grade 2), but this value has a grade-{} part; the blades are {}",
-                    mask.count_ones(),
+                    "`exp` needs a scalar or a bivector (grade 2), but this value has grade{} {}; the blades are {}",
+                    if grades.len() == 1 { "" } else { "s" },
+                    grades.join(" and "),
                     infer::blade_names(b).join(" ")
                 ),
             );
             return None;
         }
-        if let Some(blade) = blade::to_null_basis(b).keys().find(|blade| blade.origin) {
-            self.errors.spanned(
-                &argument.tokens,
-                format!(
-                    "`exp` of a bivector with an e0 part (here {}) is not supported: only rotations and \
-                     translations, Euclidean bivectors plus einf ∧ t (a boost, dilation or transversion \
-                     generator has e0 blades)",
-                    blade.name()
-                ),
-            );
-            return None;
-        }
-        let one = Multivector::scalar(Polynomial::constant(Rational::ONE));
-        let euclidean = Multivector::from_terms(b.terms().filter(|&(mask, _)| mask < 8).map(|(m, p)| (m, p.clone())));
-        if euclidean.terms().next().is_none() {
-            return Some(one.add(b));
-        }
+        let half = Polynomial::constant(Rational::new(1, 2));
         let square = self.product(b.clone(), b.clone(), Product::Geometric);
-        let theta_squared = euclidean.product(&euclidean, Product::Scalar, &self.atoms).coefficient(0).neg();
-        let q_half = square.grade_part(4).scale(&Polynomial::constant(Rational::new(1, 2)), &self.atoms);
-        let theta = self.sqrt(theta_squared.clone(), argument)?;
-        let cos = Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Cos, theta.clone())));
-        let (s, g) = self.sinc_and_g(&theta, &theta_squared, None);
+        let sigma = square.coefficient(0);
+        let w = square.grade_part(4);
+        let w_square = self.product(w.clone(), w.clone(), Product::Scalar).coefficient(0);
+        let w_b = self.product(w.clone(), b.clone(), Product::Geometric);
         let scalar = |p: &Polynomial| Multivector::scalar(p.clone());
-        let rotation = scalar(&cos).add(&q_half.scale(&s, &self.atoms));
-        let factor = scalar(&s).sub(&q_half.scale(&g, &self.atoms));
-        Some(rotation.add(&self.product(b.clone(), factor, Product::Geometric)))
+        // One part null (W² = 0): exact for every simple bivector and every screw.
+        let [c, s, g] = self.even_functions(&sigma, [Even::C, Even::S, Even::G], argument)?;
+        let moved = b.add(&w.scale(&half, &self.atoms));
+        let one_null =
+            scalar(&c).add(&moved.scale(&s, &self.atoms)).add(&w_b.scale(&g.mul(&half, &self.atoms), &self.atoms));
+        if identity::is_zero(&w_square, &self.atoms) {
+            return Some(one_null);
+        }
+        let w_square = self.cut(&w_square);
+        let max = |this: &mut Self, a: Polynomial, b: Polynomial| {
+            Polynomial::atom(this.atoms.intern(Atom::Call(ScalarFunction::Max, vec![a, b])))
+        };
+        let min = |this: &mut Self, a: Polynomial, b: Polynomial| {
+            Polynomial::atom(this.atoms.intern(Atom::Call(ScalarFunction::Min, vec![a, b])))
+        };
+
+        // Two rotations (λ₁, λ₂ < 0: σ < 0 < W²), by θ₁ and θ₂ about commuting planes, from the
+        // sum and difference angles θ± = θ₁ ± θ₂ (θ±² = −σ ± r, r = √W² = 2θ₁θ₂): with
+        // C± = cos θ±, S± = sin θ±/θ±,
+        // exp(B) = ½(C₋ + C₊) + ½(S₊ + S₋) B − ½(S₊ − S₋)/r · WB + ½(C₋ − C₊)/r · W.
+        // No division by θ₁ − θ₂, so two equal angles (an isoclinic rotation) are no special case.
+        let positive_w_square = max(self, w_square.clone(), Polynomial::zero());
+        let r = self.sqrt(positive_w_square, argument)?;
+        let lambda_plus = sigma.sub(&r);
+        let lambda_minus = min(self, sigma.add(&r), Polynomial::zero());
+        let [c_plus, s_plus] = self.even_functions(&lambda_plus, [Even::C, Even::S], argument)?;
+        let [c_minus, s_minus] = self.even_functions(&lambda_minus, [Even::C, Even::S], argument)?;
+        let inverse_r = r.single_term_recip()?;
+        let elliptic = scalar(&c_minus.add(&c_plus).mul(&half, &self.atoms))
+            .add(&b.scale(&s_plus.add(&s_minus).mul(&half, &self.atoms), &self.atoms))
+            .sub(&w_b.scale(&s_plus.sub(&s_minus).mul(&half, &self.atoms).mul(&inverse_r, &self.atoms), &self.atoms))
+            .add(&w.scale(&c_minus.sub(&c_plus).mul(&half, &self.atoms).mul(&inverse_r, &self.atoms), &self.atoms));
+
+        // Otherwise λ₁ < 0 < λ₂ or one of them 0 (in this signature at most one part is a boost),
+        // so λ₁ − λ₂ = ±√Δ is at least |σ|: λ₁,₂ = ½(σ ± √Δ), Δ = σ² − W², the larger in size
+        // first and λ₂ = (W²/4)/λ₁ without cancellation, b₁ = (λ₁B − ½WB)/(λ₁ − λ₂),
+        // b₂ = B − b₁, exp(B) = exp(b₁) exp(b₂).
+        let discriminant = sigma.mul(&sigma, &self.atoms).sub(&w_square);
+        let discriminant = self.cut(&discriminant);
+        let clamped = max(self, discriminant, Polynomial::zero());
+        let root = self.sqrt(clamped, argument)?;
+        let sign = match known_sign(&sigma, &self.atoms) {
+            Some(sign) => Polynomial::constant(Rational::integer(sign)),
+            None => Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Signum, sigma.clone()))),
+        };
+        let signed_root = sign.mul(&root, &self.atoms);
+        let lambda_1 = self.cut(&sigma.add(&signed_root).mul(&half, &self.atoms));
+        let lambda_2 = w_square.scale(Rational::new(1, 4)).mul(&lambda_1.single_term_recip()?, &self.atoms);
+        let lambda_2 = self.cut(&lambda_2);
+        let first = b.scale(&lambda_1, &self.atoms).sub(&w_b.scale(&half, &self.atoms));
+        let first = self.divide(first, signed_root, argument)?;
+        let first = self.named_coefficients(&first);
+        let second = b.sub(&first);
+        let [c1, s1] = self.even_functions(&lambda_1, [Even::C, Even::S], argument)?;
+        let [c2, s2] = self.even_functions(&lambda_2, [Even::C, Even::S], argument)?;
+        let exp_1 = scalar(&c1).add(&first.scale(&s1, &self.atoms));
+        let exp_2 = scalar(&c2).add(&second.scale(&s2, &self.atoms));
+        let decomposed = self.product(exp_1, exp_2, Product::Geometric);
+
+        // W² negligible (|W²| ≤ ε σ², both 0 for a translation): the one-null formula, exact
+        // to rounding there, where the decomposition would divide 0 by 0.
+        let epsilon = Polynomial::atom(self.atoms.intern(Atom::Call(ScalarFunction::Epsilon, Vec::new())));
+        let size = self.abs(w_square.clone());
+        let negligible = sigma.mul(&sigma, &self.atoms).mul(&epsilon, &self.atoms).sub(&size);
+        let both_rotations = min(self, sigma.neg(), w_square);
+        let general = self.select_values(&both_rotations, &elliptic, &decomposed);
+        Some(self.select_values(&negligible, &one_null, &general))
+    }
+
+    /// `select(c, a, b)` blade by blade (`a` where `c ≥ 0`).
+    fn select_values(&mut self, c: &Polynomial, a: &Multivector, b: &Multivector) -> Multivector {
+        let masks: std::collections::BTreeSet<u8> = a.terms().chain(b.terms()).map(|(m, _)| m).collect();
+        let mut chosen = Vec::new();
+        for mask in masks {
+            let (a, b) = (a.coefficient(mask), b.coefficient(mask));
+            chosen.push((
+                mask,
+                match c.as_constant() {
+                    Some(c) if c.is_negative() => b,
+                    Some(_) => a,
+                    None if a == b => a,
+                    None => {
+                        Polynomial::atom(self.atoms.intern(Atom::Call(ScalarFunction::Select, vec![c.clone(), a, b])))
+                    }
+                },
+            ));
+        }
+        Multivector::from_terms(chosen)
+    }
+
+    /// The entire functions of `λ` that `exp` is built of (see [`Even`]), each a `select`
+    /// between its closed form (trigonometric for `λ < 0`, hyperbolic for `λ > 0`, from one
+    /// `u = √|λ|`) and its Taylor series for `|λ| < ¼` (8 terms: error below 1e-17 relative).
+    fn even_functions<const N: usize>(
+        &mut self,
+        lambda: &Polynomial,
+        wanted: [Even; N],
+        argument: &Expr,
+    ) -> Option<[Polynomial; N]> {
+        if lambda.is_zero() {
+            return Some(wanted.map(|f| Polynomial::constant(f.series_coefficient(0))));
+        }
+        let sign = known_sign(lambda, &self.atoms);
+        let lambda = if lambda.len() > 1 { self.cut(lambda) } else { lambda.clone() };
+        let size = match sign {
+            Some(1) => lambda.clone(),
+            Some(_) => lambda.neg(),
+            None => self.abs(lambda.clone()),
+        };
+        let u = self.sqrt(size.clone(), argument)?;
+        let inverse_u = u.single_term_recip()?;
+        let inverse_lambda = lambda.single_term_recip()?;
+        let half = Rational::new(1, 2);
+        let [cos, sin] = match sign {
+            Some(1) => [Polynomial::zero(), Polynomial::zero()],
+            _ => [ScalarFunction::Cos, ScalarFunction::Sin]
+                .map(|f| Polynomial::atom(self.atoms.intern(Atom::call(f, u.clone())))),
+        };
+        let (c, s) = {
+            let trig = (cos.clone(), sin.mul(&inverse_u, &self.atoms));
+            if sign == Some(-1) {
+                trig
+            } else {
+                let e = Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Exp, u.clone())));
+                let inverse_e = e.single_term_recip()?;
+                let cosh = e.add(&inverse_e).scale(half);
+                let sinhc = e.sub(&inverse_e).scale(half).mul(&inverse_u, &self.atoms);
+                match sign {
+                    Some(_) => (cosh, sinhc),
+                    None => {
+                        let pick = |this: &mut Self, a: Polynomial, b: Polynomial| {
+                            Polynomial::atom(
+                                this.atoms.intern(Atom::Call(ScalarFunction::Select, vec![lambda.clone(), a, b])),
+                            )
+                        };
+                        let c = pick(self, cosh, trig.0);
+                        let s = pick(self, sinhc, trig.1);
+                        (c, s)
+                    }
+                }
+            }
+        };
+        let near = size.sub(&Polynomial::constant(Rational::new(1, 4)));
+        let mut values = Vec::new();
+        for f in wanted {
+            let direct = match f {
+                Even::C => c.clone(),
+                Even::S => s.clone(),
+                Even::G => c.sub(&s).mul(&inverse_lambda, &self.atoms),
+            };
+            let mut series = Polynomial::zero();
+            let mut power = Polynomial::constant(Rational::ONE);
+            for k in 0..8 {
+                series = series.add(&power.scale(f.series_coefficient(k)));
+                power = power.mul(&lambda, &self.atoms);
+            }
+            values.push(Polynomial::atom(
+                self.atoms.intern(Atom::Call(ScalarFunction::Select, vec![near.clone(), direct, series])),
+            ));
+        }
+        values.try_into().ok()
     }
 
     /// `s = sin θ/θ` and `g = (θ cos θ − sin θ)/θ³` of the atom `θ` (and its square), each
@@ -1191,4 +1333,53 @@ impl<'a> Expander<'a> {
         let s = if s.len() > 1 { self.cut(&s) } else { s };
         Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Abs, s)))
     }
+}
+
+/// The entire functions of `λ = b²` that `exp` of a bivector is built of.
+#[derive(Clone, Copy)]
+enum Even {
+    /// `C(λ) = cosh √λ = Σ λᵏ/(2k)!`
+    C,
+    /// `S(λ) = sinh √λ / √λ = Σ λᵏ/(2k+1)!`
+    S,
+    /// `G(λ) = (C − S)/λ`
+    G,
+}
+
+impl Even {
+    /// The coefficient of `λᵏ` in the function's Taylor series.
+    fn series_coefficient(self, k: i128) -> Rational {
+        let inverse_factorial = |n: i128| Rational::new(1, (1..=n).product::<i128>());
+        match self {
+            Even::C => inverse_factorial(2 * k),
+            Even::S => inverse_factorial(2 * k + 1),
+            Even::G => inverse_factorial(2 * k + 2).sub(inverse_factorial(2 * k + 3)),
+        }
+    }
+}
+
+/// `1` where `p ≥ 0` for every real input, `-1` where `p ≤ 0`, `None` where the sign depends
+/// on the inputs: every term of one sign, counting an even power, a named sum of known sign,
+/// a square root, an `abs` and an `exp` as non-negative.
+fn known_sign(p: &Polynomial, atoms: &Atoms) -> Option<i128> {
+    fn atom_sign(atom: AtomId, atoms: &Atoms) -> Option<i128> {
+        match atoms.definition(atom) {
+            Atom::Cut(definition) => known_sign(definition, atoms),
+            Atom::Call(ScalarFunction::Sqrt | ScalarFunction::Abs | ScalarFunction::Exp, _) => Some(1),
+            _ => None,
+        }
+    }
+    let mut sign = None;
+    for (monomial, coefficient) in p.terms() {
+        let mut term = if coefficient.is_negative() { -1 } else { 1 };
+        for &(atom, exponent) in monomial {
+            if exponent % 2 != 0 {
+                term *= atom_sign(atom, atoms)?;
+            }
+        }
+        if *sign.get_or_insert(term) != term {
+            return None;
+        }
+    }
+    sign
 }

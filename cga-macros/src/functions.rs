@@ -15,6 +15,11 @@ pub enum ScalarFunction {
     Cos,
     /// `atan2(y, x)`: the angle of `(x, y)`.
     Atan2,
+    /// `eˣ`, of a scalar `exp(x)` and inside `exp` of a boost (`cosh`, `sinh`).
+    Exp,
+    /// The scalar type's machine epsilon (no arguments), for tolerances that depend on the
+    /// precision; not callable from a block.
+    Epsilon,
     Max,
     Min,
     /// `select(c, a, b)`: `a` where `c ≥ 0`, else `b`.
@@ -28,6 +33,8 @@ pub enum Cost {
     Trigonometric,
     Sign,
     Comparison,
+    /// A constant of the scalar type: not counted.
+    Free,
 }
 
 impl ScalarFunction {
@@ -40,6 +47,8 @@ impl ScalarFunction {
             ScalarFunction::Sin => "sin",
             ScalarFunction::Cos => "cos",
             ScalarFunction::Atan2 => "atan2",
+            ScalarFunction::Exp => "exp",
+            ScalarFunction::Epsilon => "epsilon",
             ScalarFunction::Max => "max",
             ScalarFunction::Min => "min",
             ScalarFunction::Select => "select",
@@ -50,9 +59,12 @@ impl ScalarFunction {
     pub fn cost(self) -> Cost {
         match self {
             ScalarFunction::Sqrt => Cost::SquareRoot,
-            ScalarFunction::Sin | ScalarFunction::Cos | ScalarFunction::Atan2 => Cost::Trigonometric,
+            ScalarFunction::Sin | ScalarFunction::Cos | ScalarFunction::Atan2 | ScalarFunction::Exp => {
+                Cost::Trigonometric
+            }
             ScalarFunction::Abs | ScalarFunction::Signum => Cost::Sign,
             ScalarFunction::Max | ScalarFunction::Min | ScalarFunction::Select => Cost::Comparison,
+            ScalarFunction::Epsilon => Cost::Free,
         }
     }
 }

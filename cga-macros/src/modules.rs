@@ -7,7 +7,7 @@
 //! starts with `use name;` is handed to `name!` with the way back (`[::cga_core::cga]`), so
 //! the helpers arrive as `fn` items of the block and expand inline at each call: the
 //! optimiser sees through them. The `use` is replaced by the marker `use name as _;`, so a
-//! module reached twice (a diamond) or in a cycle is pasted once.
+//! module reached twice (a diamond) is pasted once.
 
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote, ToTokens};

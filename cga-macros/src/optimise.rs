@@ -421,6 +421,7 @@ pub fn optimise(expansion: &Expansion) -> Optimised {
                 Cost::Trigonometric => operations.trigonometric += 1,
                 Cost::Sign => operations.sign_functions += 1,
                 Cost::Comparison => operations.comparisons += 1,
+                Cost::Free => {}
             },
             Node::Constant(_) | Node::Input(..) => {}
         }

@@ -582,7 +582,12 @@ impl Atoms {
             }),
             Atom::Input { .. }
             | Atom::Call(
-                ScalarFunction::Max | ScalarFunction::Min | ScalarFunction::Select | ScalarFunction::Atan2,
+                ScalarFunction::Max
+                | ScalarFunction::Min
+                | ScalarFunction::Select
+                | ScalarFunction::Atan2
+                | ScalarFunction::Exp
+                | ScalarFunction::Epsilon,
                 _,
             )
             | Atom::Cut(_) => None,

@@ -354,3 +354,21 @@ fn log_of_a_rotor_and_of_a_translator() {
         assert!((a - e).abs() < 1e-15, "{b:?} vs {expected:?}");
     }
 }
+
+proptest! {
+    /// `exp(½α e0inf)` is a dilator: its sandwich scales every point about the origin by
+    /// `e^α` (the same factor for every point, so a dilation, and multiplicative in `α`).
+    #[test]
+    fn exp_of_the_origin_infinity_bivector_dilates(
+        alpha in -2.0..2.0f64,
+        x in prop::array::uniform3(-3.0..3.0f64),
+    ) {
+        let x = DVec3::from(x);
+        let moved: Vector<f64> = cga! {
+            let d = exp(0.5 * alpha * e0inf);
+            down(grade(d * up(x.x, x.y, x.z) * reverse(d), 1))
+        };
+        let expected = x * alpha.exp();
+        prop_assert!(DVec3::from(moved).abs_diff_eq(expected, 1e-12 * (1.0 + expected.length())), "{moved:?} vs {expected}");
+    }
+}

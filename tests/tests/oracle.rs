@@ -496,6 +496,121 @@ mod exp {
         );
     }
 
+    /// Any bivector: all ten blades (`DualCircle`'s layout), e0 parts included — boosts,
+    /// dilations, transversions and their combinations with rotations and translations.
+    #[test]
+    fn of_any_bivector() {
+        check_unary::<DualCircle<f64>>(|b| cga! { let b: DualCircle = b; let r: Multivector = exp(b); r }, |b| b.exp());
+        check_unary::<PointPair<f64>>(
+            |b| {
+                let b = scaled(b, 0.05);
+                cga! { let b: PointPair = b; let r: Multivector = exp(b); r }
+            },
+            |b| b.scale(0.05).exp(),
+        );
+    }
+
+    /// Values of a general bivector's layout that are special at run time: a pure
+    /// translation (σ = W² = 0, where the decomposition would divide 0 by 0), a rotation and a
+    /// boost of equal size (σ = 0), a tiny bivector, and one part nearly null.
+    #[test]
+    fn of_bivectors_special_at_run_time() {
+        let zero = DualCircle::<f64>::default();
+        for b in [
+            DualCircle { e1inf: 0.3, e2inf: -1.2, e3inf: 0.5, ..zero },
+            DualCircle { e12: 0.8, e0inf: 0.8, ..zero },
+            DualCircle { e12: 0.8, e03: 0.8, ..zero },
+            DualCircle { e23: 1e-9, e01: -2e-9, e0inf: 3e-9, e2inf: 1e-9, ..zero },
+            DualCircle { e12: 1.1, e3inf: 0.7, e0inf: 1e-9, ..zero },
+            zero,
+        ] {
+            let through_cga: Multivector<f64> = cga! { let b: DualCircle = b; let r: Multivector = exp(b); r };
+            cga_tests::assert_close(&through_cga, &Multivector::from(b).exp(), 1e-13);
+        }
+    }
+
+    fn scaled(b: PointPair<f64>, k: f64) -> PointPair<f64> {
+        let c = [b.e23, b.e31, b.e12, b.e1inf, b.e2inf, b.e3inf, b.e01, b.e02, b.e03, b.e0inf].map(|c| c * k);
+        PointPair {
+            e23: c[0],
+            e31: c[1],
+            e12: c[2],
+            e1inf: c[3],
+            e2inf: c[4],
+            e3inf: c[5],
+            e01: c[6],
+            e02: c[7],
+            e03: c[8],
+            e0inf: c[9],
+        }
+    }
+
+    /// Simple bivectors with e0 parts: a dilation `t e0inf` (λ = t² > 0: cosh, sinh), a
+    /// transversion `e0 ∧ a` (λ = 0), a boost-like `e1 ∧ e0inf`-free mix `a e01 + t e0inf`.
+    #[test]
+    fn of_a_dilation_a_transversion_and_a_boost() {
+        check_unary::<Vector<f64>>(
+            |v| {
+                let t = v.e1;
+                cga! { let r: Multivector = exp(t * e0inf); r }
+            },
+            |v| (Multivector::<f64>::blade("e0inf").unwrap().scale(v.coefficients[1])).exp(),
+        );
+        check_unary::<Vector<f64>>(
+            |v| cga! { let v: Vector = v; let r: Multivector = exp(e0 ^ v); r },
+            |v| (Multivector::<f64>::blade("e0").unwrap() ^ v).exp(),
+        );
+        check_unary::<Vector<f64>>(
+            |v| {
+                let (a, t) = (v.e1, v.e2);
+                cga! { let r: Multivector = exp(a * e01 + t * e0inf); r }
+            },
+            |v| {
+                let b = |n| Multivector::<f64>::blade(n).unwrap();
+                (b("e01").scale(v.coefficients[1]) + b("e0inf").scale(v.coefficients[2])).exp()
+            },
+        );
+    }
+
+    /// A rotation and a dilation together (a loxodrome's generator, two parts of non-zero
+    /// square), also near equal squares, where the limit formula takes over; and a double
+    /// rotation by equal angles, exactly there.
+    #[test]
+    fn of_a_rotation_with_a_dilation() {
+        check_unary::<Vector<f64>>(
+            |v| {
+                let (a, t) = (v.e1, v.e2);
+                cga! { let r: Multivector = exp(a * e12 + t * e0inf); r }
+            },
+            |v| {
+                let b = |n| Multivector::<f64>::blade(n).unwrap();
+                (b("e12").scale(v.coefficients[1]) + b("e0inf").scale(v.coefficients[2])).exp()
+            },
+        );
+        // Across the band where the two angles nearly agree, to an isoclinic rotation: no
+        // division by their difference, so full precision throughout.
+        let b = |n| Multivector::<f64>::blade(n).unwrap();
+        for angle in [0.01, 0.7, 1.3, 3.0] {
+            for step in 0..=200 {
+                let other = angle * (1.0 + 1e-10 * 1.1f64.powi(step));
+                let through_cga: Multivector<f64> = cga! { let r: Multivector = exp(angle * e12 + other * e34); r };
+                let reference = (b("e12").scale(angle) + b("e34").scale(other)).exp();
+                cga_tests::assert_close(&through_cga, &reference, 1e-13);
+                let (a, o) = (angle as f32, other as f32);
+                let single: Multivector<f32> = cga! { let r: Multivector = exp(a * e12 + o * e34); r };
+                let reference = (b("e12").scale(a.into()) + b("e34").scale(o.into())).exp();
+                for (x, e) in single.coefficients.iter().zip(&reference.coefficients) {
+                    assert!((f64::from(*x) - e).abs() <= 1e-6 * (1.0 + e.abs()), "{angle} {other}: {x} vs {e}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn of_a_scalar() {
+        check_unary::<f64>(|s| Multivector::scalar(cga! { exp(s) }), |s| Multivector::scalar(s.scalar_part().exp()));
+    }
+
     #[test]
     fn of_a_rotation_and_of_a_translation() {
         check_unary::<Vector<f64>>(

@@ -58,6 +58,13 @@ impl Scalar for Wide {
     fn atan2(self, x: Self) -> Self {
         Wide(self.0.atan2(x.0))
     }
+    fn exp(self) -> Self {
+        Wide(self.0.exp())
+    }
+    fn epsilon() -> Self {
+        // Double-double: about 2⁻¹⁰⁴.
+        Wide::from_f64(2f64.powi(-104))
+    }
     fn max(self, other: Self) -> Self {
         if self.0 < other.0 {
             other

@@ -185,6 +185,15 @@ macro_rules! avx_lanes {
                 $Lanes(bytemuck::cast(core::array::from_fn::<$t, $count, _>(|i| y[i].atan2(x[i]))))
             }
             #[inline(always)]
+            fn epsilon() -> Self {
+                $Lanes::splat(<$t>::EPSILON)
+            }
+            /// Lane by lane through arrays (the kernel does not call it).
+            fn exp(self) -> Self {
+                let x: [$t; $count] = bytemuck::cast(self.0);
+                $Lanes(bytemuck::cast(core::array::from_fn::<$t, $count, _>(|i| x[i].exp())))
+            }
+            #[inline(always)]
             fn max(self, other: Self) -> Self {
                 // SAFETY: see the module documentation.
                 self.self_where_nan(other, self.zip(other, |a, b| unsafe { $max(a, b) }))
