@@ -9,7 +9,7 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use cga_core::{cga, Multivector, Vector};
+use cga_core::{cga, Vector};
 use glam::DVec3;
 
 /// The hit point and the reflected direction of the ray from `o` along `d` (unit) on the
@@ -17,25 +17,25 @@ use glam::DVec3;
 fn reflect(o: DVec3, d: DVec3, c: DVec3, r: f64) -> Option<(DVec3, DVec3)> {
     let (ox, oy, oz, dx, dy, dz, cx, cy, cz) = (o.x, o.y, o.z, d.x, d.y, d.z, c.x, c.y, c.z);
     // The line meets the sphere in a point pair; its square says whether it is real.
-    let (pair_square, a, b): (f64, Multivector<f64>, Multivector<f64>) = cga! {
+    // Typed lets name each object in the naming scheme (a bare name is the direct form, the
+    // blade spanned by points; `Dual…` the dual one), and the macro proves each value has it.
+    let (pair_square, a, b): (f64, Vector<f64>, Vector<f64>) = cga! {
         let origin = up(ox, oy, oz);
-        let line = origin ^ up(ox + dx, oy + dy, oz + dz) ^ einf;
-        let sphere = undual(up(cx, cy, cz) - 0.5 * r * r * einf);
-        let pair: Multivector = line & sphere;
-        // The end points: (±√(P²) + P)(P · einf), each normalised by its e0.
+        let line: Line = origin ^ up(ox + dx, oy + dy, oz + dz) ^ einf;
+        let dual_sphere: DualSphere = up(cx, cy, cz) - 0.5 * r * r * einf;
+        let sphere: Sphere = undual(dual_sphere);
+        let pair: PointPair = line & sphere;
+        // The end points: (±√(P²) + P)(P · einf), weighted points (e0 ≠ 1).
         let beta = sqrt(abs(scalar(pair * pair)));
         let towards = pair | einf;
-        let a = grade((beta + pair) * towards, 1);
-        let b = grade((-beta + pair) * towards, 1);
-        let a: Multivector = a / scalar(-(a << einf));
-        let b: Multivector = b / scalar(-(b << einf));
-        (scalar(pair * pair), a, b)
+        let a: ConformalVector = grade((beta + pair) * towards, 1);
+        let b: ConformalVector = grade((-beta + pair) * towards, 1);
+        (scalar(pair * pair), down(a), down(b))
     };
     if pair_square < 0.0 {
         return None;
     }
-    let point = |m: Multivector<f64>| DVec3::new(m.coefficients[1], m.coefficients[2], m.coefficients[4]);
-    let (a, b) = (point(a), point(b));
+    let (a, b) = (DVec3::from(a), DVec3::from(b));
     // The hit: the end point first along the ray.
     let hit = if (a - o).dot(d) <= (b - o).dot(d) { a } else { b };
     let (hx, hy, hz) = (hit.x, hit.y, hit.z);
