@@ -19,7 +19,9 @@
 //! algebra (`identity::simpler_equal`) and learns a named null vector's fact; `optimise`
 //! builds and factors the graph of what remains.
 //!
-//! Beside the stages: `errors` (every error of a block, collected with its span), `identity`
+//! Before the stages, `modules` hands a block that says `use name;` to the `cga_module!`'s
+//! macro, which pastes its helpers in and hands it back. Beside the stages: `errors` (every
+//! error of a block, collected with its span), `identity`
 //! (zero tests and value numbering through named values, by evaluation in a prime field),
 //! `functions` (the one table of built-in functions), `infer` (blade sets and the typed-let
 //! checks `expand` calls), and the algebra beneath: `polynomial` (exact symbolic
