@@ -71,6 +71,12 @@ struct Graph {
     /// `1/t` computed as `c · (1/s)²` where `s = √(c·t)` and `1/s` is needed anyway: a
     /// product instead of a division (`x / |x|` and `x / |x|²` in one block).
     reciprocal_by_root: HashMap<AtomId, (AtomId, Rational)>,
+    /// Named sums computed anyway (found by a first build), longest first: a multiple of one
+    /// written out inside another polynomial is read back as the name (`Polynomial::refolded`).
+    refoldable: Vec<(AtomId, Polynomial)>,
+    /// The atoms being built, innermost last: a definition refolds only names that do not
+    /// depend on it, so no name is built from itself.
+    building: Vec<AtomId>,
 }
 
 impl Graph {
@@ -182,6 +188,7 @@ impl Graph {
         if let Some(&id) = self.atom_nodes.get(&atom) {
             return id;
         }
+        self.building.push(atom);
         let id = match atoms.definition(atom) {
             Atom::Input { param, access } => self.node(Node::Input(*param, access.clone())),
             Atom::Call(function, arguments) => {
@@ -190,16 +197,35 @@ impl Graph {
             }
             Atom::Cut(p) => self.polynomial(atoms, p),
         };
+        self.building.pop();
         self.atom_nodes.insert(atom, id);
         id
     }
 
     fn polynomial(&mut self, atoms: &Atoms, p: &Polynomial) -> NodeId {
+        let p = self.refolded(atoms, p);
         let terms: Vec<Term> = p
             .terms()
             .map(|(monomial, c)| (monomial.iter().map(|&(a, e)| ((a, e < 0), e.unsigned_abs())).collect(), c))
             .collect();
         self.factored(atoms, terms)
+    }
+
+    /// `p` with every multiple of a refoldable name's definition read back as the name.
+    fn refolded(&self, atoms: &Atoms, p: &Polynomial) -> Polynomial {
+        let mut p = p.clone();
+        let building = &self.building;
+        let allowed = |name: AtomId| building.iter().all(|&b| !depends_on(atoms, name, b));
+        // Each refold removes at least one term, so this ends.
+        'again: loop {
+            for (name, definition) in self.refoldable.iter().filter(|(name, _)| allowed(*name)) {
+                if let Some(folded) = p.refolded(*name, definition) {
+                    p = folded;
+                    continue 'again;
+                }
+            }
+            return p;
+        }
     }
 
     fn monomial(&mut self, atoms: &Atoms, monomial: &BTreeMap<Variable, u32>) -> NodeId {
@@ -301,6 +327,28 @@ impl Graph {
 }
 
 /// Divides every term by the monomial they all share and returns it.
+/// Whether the atom `name` is `atom` or is computed from it (through named definitions and
+/// call arguments).
+fn depends_on(atoms: &Atoms, name: AtomId, atom: AtomId) -> bool {
+    let mut stack = vec![name];
+    let mut seen = BTreeSet::new();
+    while let Some(a) = stack.pop() {
+        if a == atom {
+            return true;
+        }
+        if !seen.insert(a) {
+            continue;
+        }
+        let parts: Vec<&Polynomial> = match atoms.definition(a) {
+            Atom::Cut(p) => vec![p],
+            Atom::Call(_, arguments) => arguments.iter().collect(),
+            Atom::Input { .. } => Vec::new(),
+        };
+        stack.extend(parts.into_iter().flat_map(Polynomial::atoms_in));
+    }
+    false
+}
+
 fn divide_out_common_monomial(terms: &mut [Term]) -> BTreeMap<Variable, u32> {
     let Some(first) = terms.first() else {
         return BTreeMap::new();
@@ -364,19 +412,16 @@ pub struct Optimised {
 
 /// Builds the graph of an expansion's outputs and counts its operations.
 pub fn optimise(expansion: &Expansion) -> Optimised {
-    let build = |reciprocal_by_root| {
-        let mut graph = Graph { reciprocal_by_root, ..Graph::default() };
-        let outputs: Vec<Vec<NodeId>> = expansion
-            .outputs
-            .iter()
-            .map(|o| o.fields.iter().map(|p| graph.polynomial(&expansion.atoms, p)).collect())
-            .collect();
+    let atoms = &expansion.atoms;
+    let build = |reciprocal_by_root, refoldable| {
+        let mut graph = Graph { reciprocal_by_root, refoldable, ..Graph::default() };
+        let outputs: Vec<Vec<NodeId>> =
+            expansion.outputs.iter().map(|o| o.fields.iter().map(|p| graph.polynomial(atoms, p)).collect()).collect();
         (graph, outputs)
     };
-    let (graph, outputs) = build(HashMap::new());
+    let (graph, outputs) = build(HashMap::new(), Vec::new());
     // Reciprocals of a radicand and of its root both in use: build again, the radicand's
     // from the root's.
-    let atoms = &expansion.atoms;
     let by_root: HashMap<AtomId, (AtomId, Rational)> = graph
         .reciprocal_nodes
         .keys()
@@ -391,8 +436,47 @@ pub fn optimise(expansion: &Expansion) -> Optimised {
             _ => None,
         })
         .collect();
-    let (graph, outputs) = if by_root.is_empty() { (graph, outputs) } else { build(by_root) };
+    // And the named sums the code computes anyway, to read back where they are written out.
+    let mut refoldable: Vec<(AtomId, Polynomial)> = graph
+        .atom_nodes
+        .keys()
+        .filter_map(|&atom| match atoms.definition(atom) {
+            Atom::Cut(p) if p.len() >= 2 => Some((atom, p.clone())),
+            _ => None,
+        })
+        .collect();
+    refoldable.sort_by_key(|(atom, p)| (std::cmp::Reverse(p.len()), *atom));
+    let plain = if by_root.is_empty() { (graph, outputs) } else { build(by_root.clone(), Vec::new()) };
+    let plain = counted(plain);
+    // Reading sums back as names is kept where it makes the code cheaper: it can also split a
+    // sum the factoring shared between polynomials (measured: the g3c suite gains, the
+    // paper's listing loses).
+    if refoldable.is_empty() {
+        return plain;
+    }
+    let folded = counted(build(by_root, refoldable));
+    if folded.operations.cost() < plain.operations.cost() {
+        folded
+    } else {
+        plain
+    }
+}
 
+impl OperationCount {
+    /// The cost the optimiser minimises where it compares two forms of the same code: every
+    /// operation, a division or call (square root, sine…) as four.
+    fn cost(&self) -> usize {
+        self.additions
+            + self.multiplications
+            + self.negations
+            + 4 * (self.divisions + self.square_roots + self.trigonometric)
+            + self.sign_functions
+            + self.comparisons
+    }
+}
+
+/// The graph's reachable nodes, their uses and its operation count.
+fn counted((graph, outputs): (Graph, Vec<Vec<NodeId>>)) -> Optimised {
     // Which nodes are reachable, and how often each is used.
     let mut uses = vec![0usize; graph.nodes.len()];
     let mut reachable = BTreeSet::new();

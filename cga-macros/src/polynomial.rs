@@ -367,6 +367,45 @@ impl Polynomial {
         (!integer(self) && integer(&double)).then_some(double)
     }
 
+    /// Where `self` holds `r·q·definition` as a sum of its terms (`q` a monomial, `r` a
+    /// rational), the same value with that sum replaced by `r·q·name`: a multiple of a named
+    /// sum written out is read back as the name (`L1²|n|² + …` with `|n|²` named). Exact
+    /// monomial arithmetic, no rewrite facts. `None` where no multiple of it is there.
+    pub fn refolded(&self, name: AtomId, definition: &Polynomial) -> Option<Polynomial> {
+        let (first, first_coefficient) = definition.terms().next()?;
+        if definition.len() < 2 || self.len() < definition.len() {
+            return None;
+        }
+        for (monomial, coefficient) in self.terms() {
+            let quotient = monomial_product(monomial, first, -1);
+            // A reciprocal the quotient needs must be one the term already has (no new division).
+            let reciprocals_exist =
+                quotient.iter().filter(|&&(_, e)| e < 0).all(|&(a, e)| monomial.iter().any(|&(b, f)| a == b && f <= e));
+            if !reciprocals_exist {
+                continue;
+            }
+            let ratio = coefficient.mul(first_coefficient.recip()?);
+            let matches = definition
+                .terms()
+                .all(|(m, c)| self.terms.get(&monomial_product(&quotient, m, 1)) == Some(&ratio.mul(c)));
+            if matches {
+                let mut terms = self.terms.clone();
+                for (m, _) in definition.terms() {
+                    terms.remove(&monomial_product(&quotient, m, 1));
+                }
+                let named = monomial_product(&quotient, &vec![(name, 1)], 1);
+                let sum = terms.get(&named).copied().unwrap_or(Rational::ZERO).add(ratio);
+                if sum.is_zero() {
+                    terms.remove(&named);
+                } else {
+                    terms.insert(named, sum);
+                }
+                return Some(Polynomial { terms });
+            }
+        }
+        None
+    }
+
     /// `1 / self` when that is again a polynomial (a single term); `None` otherwise.
     pub fn single_term_recip(&self) -> Option<Polynomial> {
         let (monomial, coefficient) = self.as_single_term()?;
@@ -677,9 +716,35 @@ impl Atoms {
     }
 }
 
+/// `a · b^sign` for `sign` ±1, exponents added (zero exponents dropped, atoms kept sorted).
+fn monomial_product(a: &Monomial, b: &Monomial, sign: i32) -> Monomial {
+    let mut exponents: BTreeMap<AtomId, i32> = a.iter().copied().collect();
+    for &(atom, exponent) in b {
+        *exponents.entry(atom).or_insert(0) += sign * exponent;
+    }
+    exponents.into_iter().filter(|&(_, e)| e != 0).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_multiple_of_a_named_sum_is_read_back_as_the_name() {
+        let (a, b, l, x, name) = (0, 1, 2, 3, 4);
+        let term = |m: Monomial, c: i128| Polynomial::term(m, Rational::integer(c));
+        // D = a² + b²; P = 3 l² a² + 3 l² b² + x.
+        let definition = term(vec![(a, 2)], 1).add(&term(vec![(b, 2)], 1));
+        let p = term(vec![(a, 2), (l, 2)], 3).add(&term(vec![(b, 2), (l, 2)], 3)).add(&term(vec![(x, 1)], 1));
+        let expected = term(vec![(l, 2), (name, 1)], 3).add(&term(vec![(x, 1)], 1));
+        assert_eq!(p.refolded(name, &definition), Some(expected));
+        // Not a multiple: the coefficients' ratio differs.
+        let q = term(vec![(a, 2)], 3).add(&term(vec![(b, 2)], 2));
+        assert_eq!(q.refolded(name, &definition), None);
+        // A multiple only through a reciprocal the term does not have: no new division.
+        let r = term(vec![(a, 1)], 1).add(&term(vec![(a, -1), (b, 2)], 1));
+        assert_eq!(r.refolded(name, &definition), None);
+    }
 
     #[test]
     fn decimal_literals_parse_exactly() {
