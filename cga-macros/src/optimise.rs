@@ -447,18 +447,26 @@ pub fn optimise(expansion: &Expansion) -> Optimised {
         .collect();
     refoldable.sort_by_key(|(atom, p)| (std::cmp::Reverse(p.len()), *atom));
     let plain = if by_root.is_empty() { (graph, outputs) } else { build(by_root.clone(), Vec::new()) };
-    let plain = counted(plain);
-    // Reading sums back as names is kept where it makes the code cheaper: it can also split a
-    // sum the factoring shared between polynomials (measured: the g3c suite gains, the
-    // paper's listing loses).
-    if refoldable.is_empty() {
-        return plain;
+    // Reading a sum back as its name can also split a sum the factoring shared between
+    // polynomials, so each name is kept only where it makes the whole code cheaper: greedily,
+    // longest first, or all of them where that is cheaper still.
+    let mut best = counted(plain);
+    let mut accepted: Vec<(AtomId, Polynomial)> = Vec::new();
+    let all = counted(build(by_root.clone(), refoldable.clone()));
+    for candidate in refoldable {
+        let mut trial = accepted.clone();
+        trial.push(candidate);
+        let optimised = counted(build(by_root.clone(), trial.clone()));
+        if optimised.operations.cost() < best.operations.cost() {
+            best = optimised;
+            accepted = trial;
+        }
     }
-    let folded = counted(build(by_root, refoldable));
-    if folded.operations.cost() < plain.operations.cost() {
-        folded
+    // All of them at once, where that is cheaper still (names that only pay off together).
+    if all.operations.cost() < best.operations.cost() {
+        all
     } else {
-        plain
+        best
     }
 }
 
