@@ -85,9 +85,16 @@ macro_rules! binary_operator {
 /// `name: Rust type = cga! type` that the test macros take.
 macro_rules! types_but_scalar {
     ($callback:ident $($args:tt)*) => {
+        types_but_scalar_and_point!(with_point ($callback $($args)*));
+    };
+}
+
+/// Every named type but `Scalar` and `Point` (whose norm is exactly 0: `normalize` of it is a
+/// compile error).
+macro_rules! types_but_scalar_and_point {
+    ($callback:ident $($args:tt)*) => {
         $callback!($($args)* [
             vector: Vector<f64> = Vector,
-            point: Point<f64> = Point,
             conformal_vector: ConformalVector<f64> = ConformalVector,
             dual_sphere: DualSphere<f64> = DualSphere,
             dual_origin_sphere: DualOriginSphere<f64> = DualOriginSphere,
@@ -115,6 +122,13 @@ macro_rules! types_but_scalar {
 macro_rules! all_types {
     ($callback:ident $($args:tt)*) => {
         types_but_scalar!(with_scalar ($callback $($args)*));
+    };
+}
+
+/// `Point`'s row, then `rows`.
+macro_rules! with_point {
+    (($callback:ident $($args:tt)*) [$($rows:tt)*]) => {
+        $callback!($($args)* [point: Point<f64> = Point, $($rows)*]);
     };
 }
 
@@ -240,29 +254,7 @@ macro_rules! normalize {
 
 mod normalize {
     use super::*;
-    normalize!([
-        scalar: f64 = Scalar,
-        vector: Vector<f64> = Vector,
-        conformal_vector: ConformalVector<f64> = ConformalVector,
-        dual_sphere: DualSphere<f64> = DualSphere,
-        dual_origin_sphere: DualOriginSphere<f64> = DualOriginSphere,
-        dual_plane: DualPlane<f64> = DualPlane,
-        dual_line: DualLine<f64> = DualLine,
-        dual_circle: DualCircle<f64> = DualCircle,
-        dual_point_pair: DualPointPair<f64> = DualPointPair,
-        dual_flat_point: DualFlatPoint<f64> = DualFlatPoint,
-        sphere: Sphere<f64> = Sphere,
-        plane: Plane<f64> = Plane,
-        line: Line<f64> = Line,
-        circle: Circle<f64> = Circle,
-        point_pair: PointPair<f64> = PointPair,
-        flat_point: FlatPoint<f64> = FlatPoint,
-        rotor: Rotor<f64> = Rotor,
-        translator: Translator<f64> = Translator,
-        motor: Motor<f64> = Motor,
-        pseudoscalar: Pseudoscalar<f64> = Pseudoscalar,
-        multivector: Multivector<f64> = Multivector
-    ]);
+    types_but_scalar_and_point!(with_scalar(normalize));
 }
 
 /// `inverse` for the types whose values are all blades or versors, on the samples where it
