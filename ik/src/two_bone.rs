@@ -7,12 +7,12 @@
 use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
 
 use crate::batch::BatchError;
-use crate::{Arm, DArm, IkError};
+use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
 
 macro_rules! two_bone {
     (
-        $Job:ident, $Correction:ident, $Arm:ident, $t:ident, $Vec3:ident, $Quat:ident, $Mat4:ident,
-        tiny: $tiny:expr, parallel: $parallel:expr
+        $Job:ident, $Correction:ident, $Arm:ident, $Limits:ident, $t:ident, $Vec3:ident, $Quat:ident,
+        $Mat4:ident, $Pose:ident, tiny: $tiny:expr, parallel: $parallel:expr
     ) => {
         /// Distances below this fraction of the chain's length count as 0.
         const TINY: $t = $tiny;
@@ -103,9 +103,41 @@ macro_rules! two_bone {
                 self.solve_validated()
             }
 
+            /// Solves the job within joint limits (see
+            #[doc = concat!("[`crate::", stringify!($Arm), "::feasible_swivels`]): the elbow's bend range, a cone for the")]
+            /// upper arm and a range of its twist, all in the limits' `frame` — the model-space
+            /// rotation that takes the kernel's rest arm (upper arm along `+Z`, elbow hinged about
+            /// `+X`) onto the chain's rest: its `+Z` is the upper arm's rest direction and its
+            /// `+X` the hinge there, so `Cone::axis` and the twist are read in that frame. The
+            /// pole's swivel is used where the limits allow it, else the closest feasible one; a
+            /// target whose distance needs a bend outside the elbow's range is brought to the
+            /// nearest distance the range allows (`reached` is then false).
+            ///
+            /// Errors: those of [`Self::solve`], [`IkError::InvalidLimits`] (also for a `frame`
+            /// that is not unit to 1e-3), and
+            /// [`IkError::OutsideLimits`] where the shoulder limits exclude every swivel. (The
+            /// limits are an argument rather than a field so that the job's struct literal stays
+            /// ozz's.)
+            pub fn solve_limited(&self, limits: &$Limits, frame: $Quat) -> Result<$Correction, IkError> {
+                self.validate()?;
+                if !frame.is_finite() {
+                    return Err(IkError::NonFinite);
+                }
+                if (frame.length() - 1.0).abs() > 1e-3 {
+                    return Err(IkError::InvalidLimits);
+                }
+                self.solve_within(Some((limits, frame.normalize())))
+            }
+
             /// [`Self::solve`] for a job [`Self::validate`] accepted.
             #[inline]
             fn solve_validated(&self) -> Result<$Correction, IkError> {
+                self.solve_within(None)
+            }
+
+            /// The solve, optionally within limits given in a frame.
+            #[inline]
+            fn solve_within(&self, limited: Option<(&$Limits, $Quat)>) -> Result<$Correction, IkError> {
                 if self.weight <= 0.0 {
                     return Ok($Correction { start: $Quat::IDENTITY, mid: $Quat::IDENTITY, reached: false });
                 }
@@ -145,15 +177,25 @@ macro_rules! two_bone {
                     .map(|v| (v.reject_from_normalized(direction), v.length()))
                     .find(|&(perpendicular, length)| perpendicular.length() > PARALLEL * length)
                     .map_or_else(|| direction.any_orthonormal_vector(), |(perpendicular, _)| perpendicular);
-                // The swivel as its sine and cosine (no angle), turned by the twist.
-                let (sin, cos) = arm.swivel_sin_cos_of(side, to_target);
+                // The swivel as its sine and cosine (no angle), turned by the twist; within
+                // limits, in the limits' frame (the swivel's reference is that frame's +Z).
+                let to_frame = limited.map_or($Quat::IDENTITY, |(_, frame)| frame.inverse());
+                let (sin, cos) = arm.swivel_sin_cos_of(to_frame * side, to_frame * to_target);
                 let (sin, cos) = if self.twist == 0.0 {
                     (sin, cos)
                 } else {
                     let (sin_twist, cos_twist) = self.twist.sin_cos();
                     (sin * cos_twist + cos * sin_twist, cos * cos_twist - sin * sin_twist)
                 };
-                let pose = arm.solve_clamped_sin_cos(to_target, (sin, cos))?;
+                let (pose, reached) = match limited {
+                    None => (arm.solve_clamped_sin_cos(to_target, (sin, cos))?, reached),
+                    Some((limits, frame)) => {
+                        let local = arm.solve_limited_clamped(to_frame * to_target, sin.atan2(cos), limits)?.pose;
+                        let pose = crate::$Pose { shoulder: frame * local.shoulder, elbow: local.elbow };
+                        let (_, wrist) = arm.forward(&pose);
+                        (pose, reached && (wrist - to_target).length() <= 1e3 * tiny)
+                    }
+                };
                 let (elbow, wrist) = arm.forward(&pose);
 
                 // The mid correction: a turn about the hinge from the current opening angle φ
@@ -272,12 +314,12 @@ macro_rules! two_bone {
 
 mod single {
     use super::*;
-    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, f32, Vec3, Quat, Mat4, tiny: 1e-6, parallel: 1e-4);
+    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, JointLimits, f32, Vec3, Quat, Mat4, ArmPose, tiny: 1e-6, parallel: 1e-4);
 }
 
 mod double {
     use super::*;
-    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, f64, DVec3, DQuat, DMat4, tiny: 1e-12, parallel: 1e-9);
+    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, DJointLimits, f64, DVec3, DQuat, DMat4, DArmPose, tiny: 1e-12, parallel: 1e-9);
 }
 
 pub use double::{DTwoBoneCorrection, DTwoBoneIk};

@@ -264,3 +264,91 @@ fn the_f64_twin_reaches_to_f64_precision() {
         assert!(moved.w_axis.truncate().distance(target) <= 1e-12, "{target}: {}", moved.w_axis);
     }
 }
+
+/// Limits in a frame whose +Z is `rest` (the upper arm's rest direction) and +X a hinge
+/// perpendicular to it.
+fn frame_along(rest: Vec3) -> Quat {
+    Quat::from_rotation_arc(Vec3::Z, rest.normalize())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// Limits that allow every pose change nothing: the same corrections as `solve`.
+    #[test]
+    fn limits_that_allow_everything_change_nothing((chain, target, pole) in case(), rest in prop::array::uniform3(-1.0..1.0f32)) {
+        let rest = Vec3::from(rest);
+        prop_assume!(rest.length() > 0.1);
+        let job = chain.job(target, pole);
+        let free = ik::JointLimits { elbow: (0.0, std::f32::consts::PI), shoulder_cone: None, shoulder_twist: None };
+        let limited = job.solve_limited(&free, frame_along(rest)).unwrap();
+        let (_, _, end) = chain.positions(&limited);
+        let scale = chain.l1 + chain.l2;
+        prop_assert!(limited.reached && (end - target).length() <= 1e-4 * scale, "{end} vs {target}");
+        // The swivel is the pole's in any frame: the mid joint lands where `solve` puts it.
+        let plain = job.solve().unwrap();
+        let ((_, mid, _), (_, mid_plain, _)) = (chain.positions(&limited), chain.positions(&plain));
+        prop_assert!((mid - mid_plain).length() <= 1e-3 * scale, "{mid} vs {mid_plain}");
+    }
+
+    /// A cone and an elbow range hold on the corrected chain, read in the limits' frame; a
+    /// reached target is reached.
+    #[test]
+    fn the_corrected_chain_keeps_its_limits(
+        (chain, target, pole) in case(),
+        rest in prop::array::uniform3(-1.0..1.0f32),
+        cone_axis in prop::array::uniform3(-1.0..1.0f32),
+        half_angle in 0.6..2.0f32,
+        bends in (0.0..1.2f32, 1.3..3.1f32),
+    ) {
+        let (rest, cone_axis) = (Vec3::from(rest), Vec3::from(cone_axis));
+        prop_assume!(rest.length() > 0.1 && cone_axis.length() > 0.1);
+        let frame = frame_along(rest);
+        let limits = ik::JointLimits {
+            elbow: bends,
+            shoulder_cone: Some(ik::Cone { axis: cone_axis, half_angle }),
+            shoulder_twist: None,
+        };
+        let job = chain.job(target, pole);
+        match job.solve_limited(&limits, frame) {
+            Err(error) => prop_assert_eq!(error, IkError::OutsideLimits),
+            Ok(out) => {
+                let (start, mid, end) = chain.positions(&out);
+                let upper = frame.inverse() * (mid - start);
+                let angle = upper.angle_between(cone_axis);
+                prop_assert!(angle <= half_angle + 2e-3, "upper arm {angle} from the cone's axis, half angle {half_angle}");
+                let bend = std::f32::consts::PI - chain.opening(out.start, out.mid).abs();
+                prop_assert!(bend >= bends.0 - 2e-3 && bend <= bends.1 + 2e-3, "bend {bend} outside {bends:?}");
+                if out.reached {
+                    prop_assert!((end - target).length() <= 1e-3 * (chain.l1 + chain.l2));
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn invalid_limits_and_frames_are_typed_errors() {
+    let chain = bind_chain();
+    let job = chain.job(Vec3::new(0.5, 0.8, 0.2), Vec3::X);
+    let free = ik::JointLimits { elbow: (0.0, 3.0), shoulder_cone: None, shoulder_twist: None };
+    let backwards = ik::JointLimits { elbow: (2.0, 1.0), ..free };
+    assert_eq!(job.solve_limited(&backwards, Quat::IDENTITY), Err(IkError::InvalidLimits));
+    assert_eq!(job.solve_limited(&free, Quat::from_xyzw(0.0, 0.0, 0.0, 2.0)), Err(IkError::InvalidLimits));
+    assert_eq!(job.solve_limited(&free, Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0)), Err(IkError::NonFinite));
+    // The f64 twin takes the same arguments.
+    let d = DTwoBoneIk {
+        start: DMat4::IDENTITY,
+        mid: DMat4::from_translation(DVec3::Y),
+        end: DMat4::from_translation(2.0 * DVec3::Y),
+        target: DVec3::new(1.0, 1.0, 0.0),
+        pole: DVec3::X,
+        mid_axis: DVec3::Z,
+        twist: 0.0,
+        soften: 1.0,
+        weight: 1.0,
+    };
+    let limits = ik::DJointLimits { elbow: (0.0, 3.0), shoulder_cone: None, shoulder_twist: None };
+    let out = d.solve_limited(&limits, DQuat::from_rotation_arc(DVec3::Z, DVec3::Y)).unwrap();
+    assert!(out.reached);
+}
