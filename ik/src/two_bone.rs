@@ -179,8 +179,10 @@ macro_rules! two_bone {
                     .map_or_else(|| direction.any_orthonormal_vector(), |(perpendicular, _)| perpendicular);
                 // The swivel as its sine and cosine (no angle), turned by the twist; within
                 // limits, in the limits' frame (the swivel's reference is that frame's +Z).
-                let to_frame = limited.map_or($Quat::IDENTITY, |(_, frame)| frame.inverse());
-                let (sin, cos) = arm.swivel_sin_cos_of(to_frame * side, to_frame * to_target);
+                let (sin, cos) = match limited {
+                    None => arm.swivel_sin_cos_of(side, to_target),
+                    Some((_, frame)) => arm.swivel_sin_cos_of(frame.inverse() * side, frame.inverse() * to_target),
+                };
                 let (sin, cos) = if self.twist == 0.0 {
                     (sin, cos)
                 } else {
@@ -190,7 +192,7 @@ macro_rules! two_bone {
                 let (pose, reached) = match limited {
                     None => (arm.solve_clamped_sin_cos(to_target, (sin, cos))?, reached),
                     Some((limits, frame)) => {
-                        let local = arm.solve_limited_clamped(to_frame * to_target, sin.atan2(cos), limits)?.pose;
+                        let local = arm.solve_limited_clamped(frame.inverse() * to_target, sin.atan2(cos), limits)?.pose;
                         let pose = crate::$Pose { shoulder: frame * local.shoulder, elbow: local.elbow };
                         let (_, wrist) = arm.forward(&pose);
                         (pose, reached && (wrist - to_target).length() <= 1e3 * tiny)
@@ -239,7 +241,8 @@ macro_rules! two_bone {
             }
 
             /// Solves every job of `jobs` into `corrections` (same length). On an error nothing is
-            /// written and the lowest index that fails is returned with its error.
+            /// written and the lowest index that fails is returned with its error: every job is
+            /// checked first, and a job that passes the checks is always solved.
             ///
             /// # Panics
             ///
@@ -281,8 +284,19 @@ macro_rules! two_bone {
                     return Err(IkError::DegenerateBone);
                 }
                 let (s, m, e) = (self.start.w_axis.truncate(), self.mid.w_axis.truncate(), self.end.w_axis.truncate());
-                if (m - s).length() == 0.0 || (e - m).length() == 0.0 {
+                let (l1, l2) = ((m - s).length(), (e - m).length());
+                // Everything the solve reads is checked here, so a job that passes cannot fail
+                // later (`solve_many` writes nothing on an error): bone lengths that overflow,
+                // a mid joint whose matrix turns the hinge axis into 0, a target that far away.
+                if l1 == 0.0 || l2 == 0.0 || !(l1 + l2).is_finite() {
                     return Err(IkError::DegenerateBone);
+                }
+                let hinge = self.mid.transform_vector3(self.mid_axis);
+                if !hinge.is_finite() || hinge.length() == 0.0 || !hinge.length().is_finite() {
+                    return Err(IkError::DegenerateBone);
+                }
+                if !(self.target - s).length().is_finite() {
+                    return Err(IkError::NonFinite);
                 }
                 Ok(())
             }

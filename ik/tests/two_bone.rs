@@ -232,6 +232,20 @@ fn solve_many_is_solve_per_job_and_reports_the_first_bad_one() {
     let error = TwoBoneIk::solve_many(&bad, &mut untouched).unwrap_err();
     assert_eq!((error.index, error.error), (7, IkError::NonFinite));
     assert!(untouched.iter().all(|c| c.start.is_nan()));
+    // What only the solve itself used to find is found by the checks too, so a later job's
+    // failure still writes nothing: a mid joint whose matrix turns the hinge axis into 0, bones
+    // whose length overflows.
+    let mut late = jobs.clone();
+    late[15].mid.z_axis = glam::Vec4::ZERO;
+    let error = TwoBoneIk::solve_many(&late, &mut untouched).unwrap_err();
+    assert_eq!((error.index, error.error), (15, IkError::DegenerateBone));
+    assert!(untouched.iter().all(|c| c.start.is_nan()));
+    late[15] = jobs[15];
+    late[18].end.w_axis = glam::Vec4::new(3e38, -3e38, 3e38, 1.0);
+    late[18].mid.w_axis = glam::Vec4::new(-3e38, 3e38, -3e38, 1.0);
+    let error = TwoBoneIk::solve_many(&late, &mut untouched).unwrap_err();
+    assert_eq!((error.index, error.error), (18, IkError::DegenerateBone));
+    assert!(untouched.iter().all(|c| c.start.is_nan()));
 }
 
 #[test]
