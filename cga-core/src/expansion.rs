@@ -15,11 +15,11 @@ pub struct OperationCount {
     pub square_roots: usize,
     /// Negations (usually folded into neighbouring operations by the compiler).
     pub negations: usize,
-    /// `sin` and `cos` calls.
+    /// Transcendental calls: `sin`, `cos`, `atan2` and `exp`.
     pub trigonometric: usize,
     /// `abs` and `signum` calls.
     pub sign_functions: usize,
-    /// `max` and `min` calls.
+    /// `max`, `min` and `select` calls.
     pub comparisons: usize,
 }
 

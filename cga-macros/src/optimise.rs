@@ -47,11 +47,11 @@ pub struct OperationCount {
     pub divisions: usize,
     pub square_roots: usize,
     pub negations: usize,
-    /// `sin` and `cos` calls.
+    /// Transcendental calls: `sin`, `cos`, `atan2` and `exp`.
     pub trigonometric: usize,
     /// `abs` and `signum` calls.
     pub sign_functions: usize,
-    /// `max` and `min` calls.
+    /// `max`, `min` and `select` calls.
     pub comparisons: usize,
 }
 
