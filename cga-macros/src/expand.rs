@@ -1316,6 +1316,18 @@ impl<'a> Expander<'a> {
         // A sum is named first, so `√t · √t = t` and `1/√t² = 1/t` are monomials and `1/t`
         // cancels against the sum it divides (`Polynomial::cancel_named_divisors`).
         let s = if s.len() > 1 { self.cut(&s) } else { s };
+        // A square constant factor comes out: √(r²·m) = r·√m (the design notes' √(ρ²D) = ρ√D
+        // for a constant ρ), so the constant joins the ones around the root.
+        if let Some((monomial, c)) = s.as_single_term() {
+            if let Some(root) = c.abs().exact_sqrt().filter(|r| !r.is_one()) {
+                let unit = Polynomial::term(
+                    monomial.clone(),
+                    if c.is_negative() { Rational::ONE.neg() } else { Rational::ONE },
+                );
+                let sqrt = Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Sqrt, unit)));
+                return Some(sqrt.scale(root));
+            }
+        }
         Some(Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Sqrt, s))))
     }
 

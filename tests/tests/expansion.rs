@@ -127,6 +127,22 @@ fn the_elbow_circle_matches_the_papers_maple_output() {
     cga_tests::assert_close(&Multivector::from(c), &maple, 1e-14);
 }
 
+/// A square constant factor leaves the root: `√(¼(x² + y²))` is `½√(x² + y²)`, and the
+/// value is right (both for a positive and a negative factor's sign inside).
+#[test]
+fn square_constants_leave_square_roots() {
+    let expansion = cga_expansion! { sqrt(0.25 * (x * x + y * y)) + sqrt(-(9.0 / 4.0) * (x * y + y * y)) };
+    let roots: Vec<&str> = expansion.source.lines().filter(|l| l.contains("T::sqrt")).collect();
+    assert_eq!(roots.len(), 2, "{}", expansion.source);
+    for root in roots {
+        assert!(!root.contains("0.25") && !root.contains("2.25"), "a constant inside the root: {root}");
+    }
+    let (x, y) = (-3.0f64, 1.5);
+    let value: f64 = cga! { sqrt(0.25 * (x * x + y * y)) + sqrt(-(9.0 / 4.0) * (x * y + y * y)) };
+    let expected = (0.25 * (x * x + y * y)).sqrt() + (-(9.0 / 4.0) * (x * y + y * y)).sqrt();
+    assert!((value - expected).abs() < 1e-14, "{value} vs {expected}");
+}
+
 #[test]
 #[ignore = "prints the elbow circle's expansion for the README"]
 fn print_elbow_circle() {
