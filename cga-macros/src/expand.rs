@@ -136,14 +136,7 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
         failed_helpers: Vec::new(),
     };
     for helper in &block.helpers {
-        let name = helper.name.to_string();
-        if functions::lookup(&name).is_some() {
-            expander
-                .errors
-                .spanned(&helper.name, format!("`{name}` is a built-in cga! function; name the helper otherwise"));
-            continue;
-        }
-        expander.helpers.insert(name, helper);
+        expander.helpers.insert(helper.name.to_string(), helper);
     }
     expander.statements(&block.statements, &block.tail, "");
     let mut outputs = Vec::new();
@@ -242,8 +235,7 @@ impl<'a> Expander<'a> {
         let mut complete = true;
         for ((parameter, ty), argument) in helper.parameters.iter().zip(arguments) {
             let value = self.evaluate(argument);
-            let Some(named) = types::named_type(&ty.to_string()) else {
-                self.errors.spanned(ty, format!("unknown cga! type `{ty}`"));
+            let Some(named) = self.named_type(ty) else {
                 complete = false;
                 continue;
             };
@@ -272,22 +264,18 @@ impl<'a> Expander<'a> {
             self.bind(parameter, binding, uses, &prefix);
         }
         self.statements(&body.statements, &body.tail, &prefix);
-        let result = self.evaluate(&helper.body.tail[0]);
+        let result = self.evaluate(&body.tail[0]);
         self.calls.pop();
         self.bindings = outer;
-        let result = match (result, types::named_type(&helper.output.to_string())) {
+        let result = match (result, self.named_type(&helper.output)) {
             (Some(result), Some(output)) => match infer::check_typed_let(output, &result, &self.atoms) {
                 Ok(()) => Some(result),
                 Err(message) => {
-                    self.errors.spanned(&helper.body.tail_tokens, format!("the value of `{name}`: {message}"));
+                    self.errors.spanned(&body.tail_tokens, format!("the value of `{name}`: {message}"));
                     None
                 }
             },
-            (_, None) => {
-                self.errors.spanned(&helper.output, format!("unknown cga! type `{}`", helper.output));
-                None
-            }
-            (None, _) => None,
+            _ => None,
         };
         if self.errors.len() > errors_before {
             self.failed_helpers.push(name);
@@ -302,9 +290,7 @@ impl<'a> Expander<'a> {
                 None => Binding::Poisoned,
             };
         };
-        let Some(named) = types::named_type(&ty.to_string()) else {
-            let known: Vec<&str> = types::NAMED_TYPES.iter().map(|t| t.name).collect();
-            self.errors.spanned(ty, format!("unknown cga! type `{ty}`; the types are {}", known.join(", ")));
+        let Some(named) = self.named_type(ty) else {
             self.evaluate(value);
             return Binding::Poisoned;
         };
@@ -351,6 +337,16 @@ impl<'a> Expander<'a> {
             }
         };
         Some(Output { ty, fields: ty.output_fields(&result) })
+    }
+
+    /// The named type `ty` names, or an error on it listing the types.
+    fn named_type(&mut self, ty: &Ident) -> Option<&'static NamedType> {
+        let named = types::named_type(&ty.to_string());
+        if named.is_none() {
+            let known: Vec<&str> = types::NAMED_TYPES.iter().map(|t| t.name).collect();
+            self.errors.spanned(ty, format!("unknown cga! type `{ty}`; the types are {}", known.join(", ")));
+        }
+        named
     }
 
     /// Registers (or finds) a Rust input and returns its symbolic value.
@@ -1051,7 +1047,6 @@ impl<'a> Expander<'a> {
                 }
             }
         };
-        let near = size.sub(&Polynomial::constant(Rational::new(1, 4)));
         let mut values = Vec::new();
         for f in wanted {
             let direct = match f {
@@ -1059,53 +1054,43 @@ impl<'a> Expander<'a> {
                 Even::S => s.clone(),
                 Even::G => c.sub(&s).mul(&inverse_lambda, &self.atoms),
             };
-            let mut series = Polynomial::zero();
-            let mut power = Polynomial::constant(Rational::ONE);
-            for k in 0..8 {
-                series = series.add(&power.scale(f.series_coefficient(k)));
-                power = power.mul(&lambda, &self.atoms);
-            }
-            values.push(Polynomial::atom(
-                self.atoms.intern(Atom::Call(ScalarFunction::Select, vec![near.clone(), direct, series])),
-            ));
+            values.push(self.near_zero_by_series(f, &lambda, &size, direct));
         }
         values.try_into().ok()
     }
 
-    /// `s = sin θ/θ` and `g = (θ cos θ − sin θ)/θ³` of the atom `θ` (and its square), each
-    /// a `select` between the formula and its Taylor series near 0: `s` below θ = 0.1 (to θ⁸,
-    /// error < 3e-18), `g` below θ = 0.5 (to θ¹⁰, error < 3e-15 relative), where the formula
-    /// cancels in floating point. `sin θ` may be given (the logarithm knows it).
-    fn sinc_and_g(
+    /// `f(λ)`: its closed form `direct`, or where `|λ| = size < ¼` (where the closed form
+    /// cancels in floating point) its Taylor series, 8 terms (error below 1e-17 relative).
+    fn near_zero_by_series(
         &mut self,
-        theta: &Polynomial,
-        theta_squared: &Polynomial,
-        sin: Option<&Polynomial>,
-    ) -> (Polynomial, Polynomial) {
-        let sin = match sin {
-            Some(sin) => sin.clone(),
-            None => Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Sin, theta.clone()))),
-        };
+        f: Even,
+        lambda: &Polynomial,
+        size: &Polynomial,
+        direct: Polynomial,
+    ) -> Polynomial {
+        let mut series = Polynomial::zero();
+        let mut power = Polynomial::constant(Rational::ONE);
+        for k in 0..8 {
+            series = series.add(&power.scale(f.series_coefficient(k)));
+            power = power.mul(lambda, &self.atoms);
+        }
+        let near = size.sub(&Polynomial::constant(Rational::new(1, 4)));
+        Polynomial::atom(self.atoms.intern(Atom::Call(ScalarFunction::Select, vec![near, direct, series])))
+    }
+
+    /// `s = sin θ/θ = S(−θ²)` and `g = (θ cos θ − sin θ)/θ³ = −G(−θ²)` of the atom `θ`, given
+    /// `sin θ` (the logarithm knows it), each from its Taylor series near 0 as in
+    /// [`Self::even_functions`].
+    fn sinc_and_g(&mut self, theta: &Polynomial, sin: &Polynomial) -> (Polynomial, Polynomial) {
         let cos = Polynomial::atom(self.atoms.intern(Atom::call(ScalarFunction::Cos, theta.clone())));
-        let atoms = &self.atoms;
+        let theta_squared = theta.mul(theta, &self.atoms);
+        let lambda = theta_squared.neg();
         let inverse_theta = theta.single_term_recip().unwrap_or_default();
-        let power =
-            |p: &Polynomial, n: u32| (0..n).fold(Polynomial::constant(Rational::ONE), |acc, _| acc.mul(p, atoms));
-        let series = |coefficients: &[(i128, i128)]| {
-            coefficients.iter().enumerate().fold(Polynomial::zero(), |sum, (k, &(n, d))| {
-                sum.add(&power(theta_squared, k as u32).scale(Rational::new(n, d)))
-            })
-        };
-        let s_direct = sin.mul(&inverse_theta, atoms);
-        let s_series = series(&[(1, 1), (-1, 6), (1, 120), (-1, 5040), (1, 362880)]);
-        let g_direct = theta.mul(&cos, atoms).sub(&sin).mul(&power(&inverse_theta, 3), atoms);
-        let g_series = series(&[(-1, 3), (1, 30), (-1, 840), (1, 45360), (-1, 3991680), (1, 518918400)]);
-        let mut select = |threshold: Rational, direct: Polynomial, near: Polynomial| {
-            let condition = theta_squared.sub(&Polynomial::constant(threshold));
-            Polynomial::atom(self.atoms.intern(Atom::Call(ScalarFunction::Select, vec![condition, direct, near])))
-        };
-        let s = select(Rational::new(1, 100), s_direct, s_series);
-        let g = select(Rational::new(1, 4), g_direct, g_series);
+        let sinc = sin.mul(&inverse_theta, &self.atoms);
+        // G = (C − S)/λ = (sin θ/θ − cos θ)/θ².
+        let g_direct = sinc.sub(&cos).mul(&inverse_theta.mul(&inverse_theta, &self.atoms), &self.atoms);
+        let s = self.near_zero_by_series(Even::S, &lambda, &theta_squared, sinc);
+        let g = self.near_zero_by_series(Even::G, &lambda, &theta_squared, g_direct).neg();
         (s, g)
     }
 
@@ -1150,8 +1135,7 @@ impl<'a> Expander<'a> {
         let sin_squared = rotation.product(&rotation, Product::Scalar, &self.atoms).coefficient(0).neg();
         let sin = self.sqrt(sin_squared, argument)?;
         let theta = Polynomial::atom(self.atoms.intern(Atom::Call(ScalarFunction::Atan2, vec![sin.clone(), w])));
-        let theta_squared = theta.mul(&theta, &self.atoms);
-        let (s, g) = self.sinc_and_g(&theta, &theta_squared, Some(&sin));
+        let (s, g) = self.sinc_and_g(&theta, &sin);
         let inverse_s = s.single_term_recip()?;
         let euclidean = rotation.scale(&inverse_s, &self.atoms);
         let q_half = m.grade_part(4).scale(&inverse_s, &self.atoms);

@@ -110,14 +110,6 @@ pub fn cga_module(input: TokenStream) -> Result<TokenStream, syn::Error> {
             other => errors.spanned(other, "a cga_module! holds `fn` helpers and `use other_module;`, nothing else"),
         }
     }
-    for (helper, ..) in &helpers {
-        if crate::functions::lookup(&helper.name.to_string()).is_some() {
-            errors.spanned(
-                &helper.name,
-                format!("`{}` is a built-in cga! function; name the helper otherwise", helper.name),
-            );
-        }
-    }
     errors.into_result()?;
     let functions = helpers.iter().map(|(helper, visibility, attributes)| {
         let function = &helper.name;

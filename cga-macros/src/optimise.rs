@@ -203,7 +203,13 @@ impl Graph {
     }
 
     fn polynomial(&mut self, atoms: &Atoms, p: &Polynomial) -> NodeId {
-        let p = self.refolded(atoms, p);
+        let refolded;
+        let p = if self.refoldable.is_empty() {
+            p
+        } else {
+            refolded = self.refolded(atoms, p);
+            &refolded
+        };
         let terms: Vec<Term> = p
             .terms()
             .map(|(monomial, c)| (monomial.iter().map(|&(a, e)| ((a, e < 0), e.unsigned_abs())).collect(), c))
@@ -326,7 +332,6 @@ impl Graph {
     }
 }
 
-/// Divides every term by the monomial they all share and returns it.
 /// Whether the atom `name` is `atom` or is computed from it (through named definitions and
 /// call arguments).
 fn depends_on(atoms: &Atoms, name: AtomId, atom: AtomId) -> bool {
@@ -349,6 +354,7 @@ fn depends_on(atoms: &Atoms, name: AtomId, atom: AtomId) -> bool {
     false
 }
 
+/// Divides every term by the monomial they all share and returns it.
 fn divide_out_common_monomial(terms: &mut [Term]) -> BTreeMap<Variable, u32> {
     let Some(first) = terms.first() else {
         return BTreeMap::new();
@@ -451,8 +457,12 @@ pub fn optimise(expansion: &Expansion) -> Optimised {
     // polynomials, so each name is kept only where it makes the whole code cheaper: greedily,
     // longest first, or all of them where that is cheaper still.
     let mut best = counted(plain);
+    if refoldable.is_empty() {
+        return best;
+    }
     let mut accepted: Vec<(AtomId, Polynomial)> = Vec::new();
-    let all = counted(build(by_root.clone(), refoldable.clone()));
+    // (With one candidate, "all at once" is the greedy trial itself.)
+    let all = (refoldable.len() > 1).then(|| counted(build(by_root.clone(), refoldable.clone())));
     for candidate in refoldable {
         let mut trial = accepted.clone();
         trial.push(candidate);
@@ -463,10 +473,9 @@ pub fn optimise(expansion: &Expansion) -> Optimised {
         }
     }
     // All of them at once, where that is cheaper still (names that only pay off together).
-    if all.operations.cost() < best.operations.cost() {
-        all
-    } else {
-        best
+    match all {
+        Some(all) if all.operations.cost() < best.operations.cost() => all,
+        _ => best,
     }
 }
 

@@ -164,6 +164,10 @@ pub fn parse_helper(function: ItemFn, errors: &mut Errors) -> Option<Helper> {
     let text = function.to_token_stream().to_string();
     let ItemFn { attrs, sig, block, .. } = function;
     let mut well_formed = true;
+    if crate::functions::lookup(&sig.ident.to_string()).is_some() {
+        errors.spanned(&sig.ident, format!("`{}` is a built-in cga! function; name the helper otherwise", sig.ident));
+        well_formed = false;
+    }
     for attribute in attrs.iter().filter(|a| !a.path().is_ident("doc")) {
         errors.spanned(attribute, "a cga! helper takes no attributes but doc comments");
         well_formed = false;

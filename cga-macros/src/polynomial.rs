@@ -376,8 +376,9 @@ impl Polynomial {
         if definition.len() < 2 || self.len() < definition.len() {
             return None;
         }
+        let inverse_first: Monomial = first.iter().map(|&(a, e)| (a, -e)).collect();
         for (monomial, coefficient) in self.terms() {
-            let quotient = monomial_product(monomial, first, -1);
+            let quotient = multiply_monomials(monomial, &inverse_first);
             // A reciprocal the quotient needs must be one the term already has (no new division).
             let reciprocals_exist =
                 quotient.iter().filter(|&&(_, e)| e < 0).all(|&(a, e)| monomial.iter().any(|&(b, f)| a == b && f <= e));
@@ -387,20 +388,14 @@ impl Polynomial {
             let ratio = coefficient.mul(first_coefficient.recip()?);
             let matches = definition
                 .terms()
-                .all(|(m, c)| self.terms.get(&monomial_product(&quotient, m, 1)) == Some(&ratio.mul(c)));
+                .all(|(m, c)| self.terms.get(&multiply_monomials(&quotient, m)) == Some(&ratio.mul(c)));
             if matches {
-                let mut terms = self.terms.clone();
-                for (m, _) in definition.terms() {
-                    terms.remove(&monomial_product(&quotient, m, 1));
+                let mut folded = self.clone();
+                for (m, c) in definition.terms() {
+                    folded.add_term(multiply_monomials(&quotient, m), ratio.mul(c).neg());
                 }
-                let named = monomial_product(&quotient, &vec![(name, 1)], 1);
-                let sum = terms.get(&named).copied().unwrap_or(Rational::ZERO).add(ratio);
-                if sum.is_zero() {
-                    terms.remove(&named);
-                } else {
-                    terms.insert(named, sum);
-                }
-                return Some(Polynomial { terms });
+                folded.add_term(multiply_monomials(&quotient, &vec![(name, 1)]), ratio);
+                return Some(folded);
             }
         }
         None
@@ -714,15 +709,6 @@ impl Atoms {
         }
         Polynomial::term(monomial, coefficient)
     }
-}
-
-/// `a · b^sign` for `sign` ±1, exponents added (zero exponents dropped, atoms kept sorted).
-fn monomial_product(a: &Monomial, b: &Monomial, sign: i32) -> Monomial {
-    let mut exponents: BTreeMap<AtomId, i32> = a.iter().copied().collect();
-    for &(atom, exponent) in b {
-        *exponents.entry(atom).or_insert(0) += sign * exponent;
-    }
-    exponents.into_iter().filter(|&(_, e)| e != 0).collect()
 }
 
 #[cfg(test)]
