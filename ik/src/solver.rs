@@ -260,11 +260,6 @@ macro_rules! arm_solver {
                 Ok(self.solve_reachable(self.clamped_target(pw)?, swivel))
             }
 
-            /// [`Self::solve_clamped`] with the swivel given by its sine and cosine (unit).
-            pub(crate) fn solve_clamped_sin_cos(&self, pw: $Vec3, (sin, cos): ($t, $t)) -> Result<$Pose, IkError> {
-                Ok(self.solve_reachable_sin_cos(self.clamped_target(pw)?, (sin, cos)))
-            }
-
             /// The target moved along its ray into the reachable shell (see
             /// [`Self::solve_clamped`]).
             fn clamped_target(&self, pw: $Vec3) -> Result<$Vec3, IkError> {
@@ -398,15 +393,8 @@ macro_rules! arm_solver {
             /// # Ok::<(), ik::IkError>(())
             /// ```
             pub fn swivel_of(&self, elbow_pos: $Vec3, wrist_pos: $Vec3) -> $t {
-                let scale = self.l1 + self.l2;
-                let (elbow_pos, wrist_pos) = (elbow_pos / scale, wrist_pos / scale);
-                let tiny = $zero_wrist;
-                let wrist = if wrist_pos.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { wrist_pos };
-                let axis = wrist.normalize();
-                let reference = swivel_reference(wrist);
-                let zero = reference.reject_from_normalized(axis).normalize_or_zero();
-                let towards = elbow_pos.reject_from_normalized(axis);
-                towards.dot(axis.cross(zero)).atan2(towards.dot(zero))
+                let (sin, cos) = self.swivel_sin_cos_of(elbow_pos, wrist_pos);
+                sin.atan2(cos)
             }
 
             /// The sine and cosine of [`Self::swivel_of`] (unit; `(0, 1)` where it is 0 because
@@ -416,16 +404,7 @@ macro_rules! arm_solver {
                 let (elbow_pos, wrist_pos) = (elbow_pos / scale, wrist_pos / scale);
                 let tiny = $zero_wrist;
                 let wrist = if wrist_pos.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { wrist_pos };
-                let axis = wrist.normalize();
-                let zero = swivel_reference(wrist).reject_from_normalized(axis).normalize_or_zero();
-                let towards = elbow_pos.reject_from_normalized(axis);
-                let (sin, cos) = (towards.dot(axis.cross(zero)), towards.dot(zero));
-                let length = (sin * sin + cos * cos).sqrt();
-                if length > 0.0 && length.is_finite() {
-                    (sin / length, cos / length)
-                } else {
-                    (0.0, 1.0)
-                }
+                Self::swivel_sin_cos_towards(wrist.normalize(), elbow_pos)
             }
 
             /// Like [`Self::solve`], with the swivel that keeps the elbow where `previous` had it:
@@ -550,15 +529,31 @@ macro_rules! arm_solver {
             x.to_string().parse().unwrap_or(x as f64)
         }
 
-        /// The swivel reference direction: `+Z`, or `+Y` when the wrist is on the Z axis (where
-        /// the reference plane through the shoulder, the wrist and `+Z` collapses). `+Y` is
-        /// the limit of the `+Z` reference for wrists approaching the axis from `−Y`.
-        fn swivel_reference(pw: $Vec3) -> $Vec3 {
-            if pw.x.abs().max(pw.y.abs()) <= AXIS * pw.length() {
-                $Vec3::Y
+        impl $Arm {
+        /// The sine and cosine (unit) of the swivel that puts the elbow towards `side` (any vector
+        /// off the line) about the unit shoulder→wrist direction `axis`; `(0, 1)` for a `side`
+        /// along the line. The angle is measured from the swivel reference rejected from the
+        /// axis, `r − (r·axis) axis`, towards `axis × r`: written out for `r = +Z` (or `+Y`),
+        /// with that vector's length left out, since the normalisation removes it. The reference is
+        /// `+Z`, or `+Y` for an axis on the Z axis (where the plane through the shoulder, the
+        /// wrist and `+Z` collapses): `+Y` is the limit of `+Z` for wrists approaching the axis
+        /// from `−Y`.
+        pub(crate) fn swivel_sin_cos_towards(axis: $Vec3, side: $Vec3) -> ($t, $t) {
+            let along = side.dot(axis);
+            let (sin, cos) = if axis.x.abs().max(axis.y.abs()) <= AXIS {
+                // r = +Y: axis × r = (−axis.z, 0, axis.x).
+                (side.z * axis.x - side.x * axis.z, side.y - axis.y * along)
             } else {
-                $Vec3::Z
+                // r = +Z: axis × r = (axis.y, −axis.x, 0).
+                (side.x * axis.y - side.y * axis.x, side.z - axis.z * along)
+            };
+            let length = (sin * sin + cos * cos).sqrt();
+            if length > 0.0 && length.is_finite() {
+                (sin / length, cos / length)
+            } else {
+                (0.0, 1.0)
             }
+        }
         }
 
         /// The paper's Table 1 as one call: solves wrist target `pw`, swivel angle `swivel`

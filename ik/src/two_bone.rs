@@ -141,7 +141,7 @@ macro_rules! two_bone {
                 if self.weight <= 0.0 {
                     return Ok($Correction { start: $Quat::IDENTITY, mid: $Quat::IDENTITY, reached: false });
                 }
-                let (_, start_rotation, s) = self.start.to_scale_rotation_translation();
+                let s = self.start.w_axis.truncate();
                 let m = self.mid.w_axis.truncate();
                 let e = self.end.w_axis.truncate();
                 let (upper, lower) = (m - s, e - m);
@@ -154,34 +154,44 @@ macro_rules! two_bone {
                 let distance = to_target.length();
                 let soft_reach = scale * self.soften.clamp(0.0, 1.0);
                 let rest = scale - soft_reach;
+                let mut target_distance = distance;
                 if distance > soft_reach && rest > 0.0 && distance > 0.0 {
                     let alpha = (distance - soft_reach) / rest;
                     let ratio = (3.0 / (alpha + 3.0)).powi(4);
-                    to_target *= (soft_reach + rest - rest * ratio) / distance;
+                    let softened = soft_reach + rest - rest * ratio;
+                    to_target *= softened / distance;
+                    target_distance = to_target.length();
                 }
                 let reached = distance <= soft_reach && distance > (l1 - l2).abs() && self.weight >= 1.0;
 
                 // The chain's current hinge (model space); a positive turn about it opens the
-                // angle between the bones.
+                // angle between the bones. A mirroring mid matrix (negative determinant) turns
+                // the other way about its image of `mid_axis`.
                 let hinge = self.mid.transform_vector3(self.mid_axis).try_normalize().ok_or(IkError::DegenerateBone)?;
+                let hinge = if is_mirroring(&self.mid) { -hinge } else { hinge };
                 // The target's direction: the current end's (or upper arm's) if it is at the start.
                 let tiny = TINY * scale;
-                let direction = [to_target, e - s, upper].into_iter().find(|v| v.length() > tiny).unwrap_or($Vec3::Z).normalize();
-                if to_target.length() <= tiny {
-                    to_target = direction * (l1 - l2).abs().max(tiny);
+                let direction = if target_distance > tiny {
+                    to_target / target_distance
+                } else {
+                    [e - s, upper].into_iter().find(|v| v.length() > tiny).unwrap_or($Vec3::Z).normalize()
+                };
+                if target_distance <= tiny {
+                    target_distance = (l1 - l2).abs().max(tiny);
+                    to_target = direction * target_distance;
                 }
                 // The elbow's side: towards the pole, else the current elbow's side, else the
-                // side the hinge bends to.
+                // side the hinge bends to (each where it is off the target line).
+                let off_line = |v: &$Vec3| v.cross(direction).length_squared() > PARALLEL * PARALLEL * v.length_squared();
                 let side = [self.pole, upper, hinge.cross(direction)]
                     .into_iter()
-                    .map(|v| (v.reject_from_normalized(direction), v.length()))
-                    .find(|&(perpendicular, length)| perpendicular.length() > PARALLEL * length)
-                    .map_or_else(|| direction.any_orthonormal_vector(), |(perpendicular, _)| perpendicular);
+                    .find(off_line)
+                    .unwrap_or_else(|| direction.any_orthonormal_vector());
                 // The swivel as its sine and cosine (no angle), turned by the twist; within
                 // limits, in the limits' frame (the swivel's reference is that frame's +Z).
                 let (sin, cos) = match limited {
-                    None => arm.swivel_sin_cos_of(side, to_target),
-                    Some((_, frame)) => arm.swivel_sin_cos_of(frame.inverse() * side, frame.inverse() * to_target),
+                    None => $Arm::swivel_sin_cos_towards(direction, side),
+                    Some((_, frame)) => $Arm::swivel_sin_cos_towards(frame.inverse() * direction, frame.inverse() * side),
                 };
                 let (sin, cos) = if self.twist == 0.0 {
                     (sin, cos)
@@ -190,7 +200,19 @@ macro_rules! two_bone {
                     (sin * cos_twist + cos * sin_twist, cos * cos_twist - sin * sin_twist)
                 };
                 let (pose, reached) = match limited {
-                    None => (arm.solve_clamped_sin_cos(to_target, (sin, cos))?, reached),
+                    None => {
+                        // Clamped into the reachable shell along its direction, as
+                        // `solve_clamped` does, from the distance and direction known here.
+                        let (min, max) = arm.reach();
+                        let clamped = if target_distance > max {
+                            direction * max
+                        } else if target_distance < min {
+                            direction * min
+                        } else {
+                            to_target
+                        };
+                        (arm.solve_reachable_sin_cos(clamped, (sin, cos)), reached)
+                    }
                     Some((limits, frame)) => {
                         let local = arm.solve_limited_clamped(frame.inverse() * to_target, sin.atan2(cos), limits)?.pose;
                         let pose = crate::$Pose { shoulder: frame * local.shoulder, elbow: local.elbow };
@@ -198,7 +220,6 @@ macro_rules! two_bone {
                         (pose, reached && (wrist - to_target).length() <= 1e3 * tiny)
                     }
                 };
-                let (elbow, wrist) = arm.forward(&pose);
 
                 // The mid correction: a turn about the hinge from the current opening angle φ
                 // to the solved one ψ = π − bend, built from their cosines and sines (no angle):
@@ -213,25 +234,24 @@ macro_rules! two_bone {
                 let cos_turn = cos_solved * cos_current + sin_solved * sin_current;
                 let sin_turn = sin_solved * cos_current - cos_solved * sin_current;
                 let mid = turn(self.mid_axis.normalize(), cos_turn, sin_turn);
-                let lower_bent = turn(hinge, cos_turn, sin_turn) * lower;
 
-                // The start correction: the rotation taking the bent chain onto the solved one,
-                // fixed by its end (or elbow, for a chain folded onto the start) and its hinge.
-                let solved_hinge = pose.shoulder * -$Vec3::X;
-                let (from, to) = if (upper + lower_bent).length() > tiny {
-                    (upper + lower_bent, wrist)
-                } else {
-                    (upper, elbow)
-                };
-                // The shortest arc from the one direction to the other, then the roll about the
-                // new direction that takes the hinge onto the solved hinge.
-                let (from, to) = (from.normalize(), to.normalize());
-                let align = $Quat::from_rotation_arc(from, to);
-                let (hinge_now, hinge_then) = ((align * hinge).reject_from_normalized(to), solved_hinge.reject_from_normalized(to));
-                let (cos_roll, sin_roll) = (hinge_now.dot(hinge_then), to.dot(hinge_now.cross(hinge_then)));
-                let length = (cos_roll * cos_roll + sin_roll * sin_roll).sqrt();
-                let roll = if length > 0.0 { turn(to, cos_roll / length, sin_roll / length) } else { $Quat::IDENTITY };
-                let start = start_rotation.inverse() * (roll * align) * start_rotation;
+                // The start correction. The current chain is the kernel's rest arm (upper arm
+                // along +Z, bending about +X, so opening about −X) turned by `current`: the
+                // upper arm onto its direction, −X onto the hinge (made perpendicular to it).
+                // The mid correction bends the chain as the solved pose's elbow does, so the
+                // solved chain is that rest arm turned by the pose's shoulder: the model-space
+                // correction is `pose.shoulder · current⁻¹`.
+                let along = upper / l1;
+                let across = hinge.reject_from_normalized(along).try_normalize().unwrap_or_else(|| along.any_orthonormal_vector());
+                let current = $Quat::from_rotation_axes(-across, across.cross(along), along);
+                let model = pose.shoulder * current.conjugate();
+                // In the start joint's local space. Its matrix is k·O, O orthogonal with the
+                // columns made unit; conjugated by O, the turn about v is the turn about Oᵀ v,
+                // the other way round (about −Oᵀ v) where O mirrors.
+                let (x_axis, y_axis, z_axis) = (self.start.x_axis.truncate(), self.start.y_axis.truncate(), self.start.z_axis.truncate());
+                let v = if is_mirroring(&self.start) { -model.xyz() } else { model.xyz() };
+                let local = $Vec3::new(x_axis.dot(v) / x_axis.length(), y_axis.dot(v) / y_axis.length(), z_axis.dot(v) / z_axis.length());
+                let start = $Quat::from_xyzw(local.x, local.y, local.z, model.w);
                 let (start, mid) = (canonical(start), canonical(mid));
                 if self.weight >= 1.0 {
                     return Ok($Correction { start, mid, reached });
@@ -259,17 +279,17 @@ macro_rules! two_bone {
                 Ok(())
             }
 
-            /// The input checks of [`Self::solve`].
+            /// The input checks of [`Self::solve`]. Inline, so that the solve shares what both
+            /// compute (the bone lengths, the hinge).
+            #[inline(always)]
             fn validate(&self) -> Result<(), IkError> {
-                let finite = self.start.is_finite()
-                    && self.mid.is_finite()
-                    && self.end.is_finite()
-                    && self.target.is_finite()
-                    && self.pole.is_finite()
-                    && self.mid_axis.is_finite()
-                    && self.twist.is_finite()
-                    && self.soften.is_finite()
-                    && !self.weight.is_nan();
+                // `x · 0` is ±0 for a finite x and NaN otherwise, and a sum of ±0s equals 0: a
+                // few vector operations instead of a test per number (51 of them).
+                let zero = |m: $Mat4| m * 0.0;
+                let matrices = zero(self.start) + zero(self.mid) + zero(self.end);
+                let vectors = self.target * 0.0 + self.pole * 0.0 + self.mid_axis * 0.0;
+                let scalars = self.twist * 0.0 + self.soften * 0.0;
+                let finite = matrices == $Mat4::ZERO && vectors == $Vec3::ZERO && scalars == 0.0 && !self.weight.is_nan();
                 if !finite {
                     return Err(IkError::NonFinite);
                 }
@@ -312,6 +332,11 @@ macro_rules! two_bone {
             } else {
                 $Quat::from_axis_angle(axis, sin.atan2(cos))
             }
+        }
+
+        /// Whether a joint matrix mirrors (its 3×3 part's determinant is negative).
+        fn is_mirroring(m: &$Mat4) -> bool {
+            m.x_axis.truncate().dot(m.y_axis.truncate().cross(m.z_axis.truncate())) < 0.0
         }
 
         /// The same rotation with `w ≥ 0`, unit.

@@ -198,6 +198,60 @@ fn degenerate_inputs_give_finite_corrections() {
     }
 }
 
+/// Joint matrices with a scale, and mirroring ones (a negative determinant, as rigs built by
+/// mirroring one side get): the corrections, applied to the matrices as ozz's are (on the right
+/// of the joint's transform), still reach the target with the mid joint towards the pole, and
+/// the mid correction still turns about `mid_axis` the way that opens the chain.
+#[test]
+fn scaled_and_mirroring_joints_are_solved() {
+    let rotation = Quat::from_rotation_y(0.7) * Quat::from_rotation_x(-0.4);
+    let (position, l1, bend, l2) = (Vec3::new(0.5, 1.0, -0.2), 1.2f32, 0.8, 1.0f32);
+    for scale in [Vec3::splat(2.0), Vec3::new(-1.0, 1.0, 1.0), Vec3::new(1.5, -1.5, 1.5), Vec3::new(0.5, 0.5, -0.5)] {
+        let model = |start_correction: Quat, mid_correction: Quat| {
+            let start =
+                Mat4::from_scale_rotation_translation(scale, rotation, position) * Mat4::from_quat(start_correction);
+            let mid =
+                start * Mat4::from_rotation_translation(Quat::from_rotation_z(bend) * mid_correction, Vec3::Y * l1);
+            (start, mid, mid * Mat4::from_translation(Vec3::Y * l2))
+        };
+        let (start, mid, end) = model(Quat::IDENTITY, Quat::IDENTITY);
+        let k = scale.x.abs();
+        let (min, max) = (k * (l1 - l2).abs(), k * (l1 + l2));
+        for (direction, pole) in
+            [(Vec3::new(0.3, 0.8, 0.5), Vec3::X), (Vec3::new(-0.6, 0.1, 0.7), Vec3::new(0.2, -1.0, 0.4))]
+        {
+            let direction = direction.normalize();
+            let target = position + direction * (min + 0.6 * (max - min));
+            let job =
+                TwoBoneIk { start, mid, end, target, pole, mid_axis: -Vec3::Z, twist: 0.0, soften: 1.0, weight: 1.0 };
+            let out = job.solve().unwrap();
+            let (_, moved_mid, moved_end) = model(out.start, out.mid);
+            let (elbow, wrist) = (moved_mid.w_axis.truncate(), moved_end.w_axis.truncate());
+            assert!(wrist.distance(target) <= 1e-5 * max, "{scale}: {wrist} vs {target}");
+            let towards = pole.reject_from_normalized(direction);
+            assert!((elbow - position).dot(towards) > 0.0, "{scale}: the elbow {elbow} away from the pole");
+            assert!(out.mid.xyz().cross(Vec3::Z).length() <= 1e-5, "{scale}: {:?}", out.mid);
+            // The solved opening angle (between the bones, in [0, π]) is the triangle's.
+            let (a, b) = (position - elbow, wrist - elbow);
+            let opening = a.angle_between(b);
+            let law_of_cosines = ((a.length_squared() + b.length_squared() - target.distance_squared(position))
+                / (2.0 * a.length() * b.length()))
+            .acos();
+            assert!((opening - law_of_cosines).abs() <= 1e-3, "{scale}: {opening} vs {law_of_cosines}");
+            // A positive mid correction opens: the bind pose is folded more than the solution
+            // exactly when the correction turns positively about −Z.
+            let bind_opening =
+                (position - mid.w_axis.truncate()).angle_between(end.w_axis.truncate() - mid.w_axis.truncate());
+            let turn = out.mid.to_axis_angle();
+            let signed = turn.0.dot(-Vec3::Z) * turn.1;
+            assert!(
+                ((bind_opening + signed) - opening).abs() <= 1e-3,
+                "{scale}: {bind_opening} + {signed} vs {opening}"
+            );
+        }
+    }
+}
+
 #[test]
 fn invalid_jobs_are_typed_errors() {
     let chain = bind_chain();
