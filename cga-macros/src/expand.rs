@@ -84,6 +84,10 @@ struct Expander<'a> {
     calls: Vec<String>,
     /// Helpers whose body had errors: reported at the first call, silent after.
     failed_helpers: Vec<String>,
+    /// Whether a sum's multiple by inputs is named as that multiple of the sum's name
+    /// ([`Expander::multiple_of_a_name`]), and whether that happened.
+    name_multiples: bool,
+    named_a_multiple: bool,
 }
 
 /// `up(x) = x + ½|x|² einf + e0`.
@@ -122,8 +126,10 @@ fn uses_after(name: &str, statements: &[Let], tail: &[Expr]) -> usize {
     count + tail.iter().map(|t| reads(t, name)).sum::<usize>()
 }
 
-/// Evaluates a parsed block.
-pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
+/// Evaluates a parsed block; with `name_multiples`, a sum's multiple by inputs is named as the
+/// multiple of the sum's name (see [`Expander::cut`]). Also says whether that happened: it
+/// usually makes the code cheaper, not always, so the pipeline compares.
+pub fn expand(block: &Block, name_multiples: bool) -> Result<(Expansion, bool), syn::Error> {
     let mut expander = Expander {
         atoms: Atoms::default(),
         inputs: Vec::new(),
@@ -134,6 +140,8 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
         helpers: HashMap::new(),
         calls: Vec::new(),
         failed_helpers: Vec::new(),
+        name_multiples,
+        named_a_multiple: false,
     };
     for helper in &block.helpers {
         expander.helpers.insert(helper.name.to_string(), helper);
@@ -145,13 +153,13 @@ pub fn expand(block: &Block) -> Result<Expansion, syn::Error> {
             outputs.push(output);
         }
     }
-    let Expander { atoms, inputs, mut errors, choices, .. } = expander;
+    let Expander { atoms, inputs, mut errors, choices, named_a_multiple, .. } = expander;
     if outputs.len() != block.tail.len() && errors.is_empty() {
         // A failed value always reports why; this only guards against a silent failure.
         errors.spanned(&block.tail_tokens, "the block's value could not be computed");
     }
     errors.into_result()?;
-    Ok(Expansion { atoms, inputs, outputs, tuple: block.tail.len() > 1, choices })
+    Ok((Expansion { atoms, inputs, outputs, tuple: block.tail.len() > 1, choices }, named_a_multiple))
 }
 
 impl<'a> Expander<'a> {
@@ -469,8 +477,22 @@ impl<'a> Expander<'a> {
         if named.is_empty() {
             return (value, named);
         }
-        let cut: Vec<_> =
-            null.into_iter().zip(chosen).map(|((b, p), c)| (b, if c { self.cut(&p) } else { p })).collect();
+        // The coefficients that are no inputs' multiple of a sum first, so that the multiples
+        // find their sum named (a point pair's `e1inf` is `L2²` times its `e01`). A change of
+        // order changes the code, so it counts as using the rule (the pipeline compares).
+        let multiple: Vec<bool> =
+            null.values().map(|p| self.name_multiples && self.inputs_multiple(p).is_some()).collect();
+        self.named_a_multiple |= multiple.iter().zip(&chosen).any(|(&m, &c)| m && c);
+        let mut cut: Vec<_> = null.into_iter().zip(chosen).collect();
+        for deferred in [false, true] {
+            for (((_, p), chosen), &is_multiple) in cut.iter_mut().zip(&multiple) {
+                if *chosen && is_multiple == deferred {
+                    *p = self.cut(p);
+                    *chosen = false;
+                }
+            }
+        }
+        let cut: Vec<_> = cut.into_iter().map(|(pair, _)| pair).collect();
         (blade::from_null_basis(cut), named)
     }
 
@@ -550,12 +572,43 @@ impl<'a> Expander<'a> {
     }
 
     /// `p` as `c · t` with `t` a named temporary for `p / c`. The scale is pulled out so that
-    /// `p`, `−p` and `2p` share one temporary and still cancel against each other.
+    /// `p`, `−p` and `2p` share one temporary and still cancel against each other. Where `p`
+    /// is a product of inputs and a sum already named (`L2²·q` after `q`), it is that product
+    /// (`L2²·t`): one name for both, and a sum of their products (`L2²·(q₁² + q₂²)`) a
+    /// multiple of a named sum of squares, which the optimiser reads back as the name.
     fn cut(&mut self, p: &Polynomial) -> Polynomial {
+        if let Some(product) = self.multiple_of_a_name(p) {
+            self.named_a_multiple = true;
+            return product;
+        }
         match self.scaled_temporary(p) {
             Some((atom, scale)) => Polynomial::atom(atom).scale(scale),
             None => p.clone(),
         }
+    }
+
+    /// `p` as `c · m · t` for a named temporary `t` that exists and a product `m` of inputs'
+    /// positive powers (not of a sine, a root or a reciprocal, whose facts would follow the
+    /// name into every product).
+    fn multiple_of_a_name(&self, p: &Polynomial) -> Option<Polynomial> {
+        if !self.name_multiples {
+            return None;
+        }
+        let (common, rest) = self.inputs_multiple(p)?;
+        let (_, scale) = rest.terms().next()?;
+        let atom = self.atoms.find(&Atom::Cut(rest.scale(scale.recip()?)))?;
+        Some(Polynomial::term(common, scale).mul(&Polynomial::atom(atom), &self.atoms))
+    }
+
+    /// `(m, q)` with `p = m · q`, where the terms of a sum `p` share a product `m` of inputs'
+    /// positive powers.
+    fn inputs_multiple(&self, p: &Polynomial) -> Option<(Vec<(AtomId, i32)>, Polynomial)> {
+        if p.len() < 2 {
+            return None;
+        }
+        let (common, rest) = p.split_common_monomial();
+        let input = |&(a, e): &(AtomId, i32)| e > 0 && matches!(self.atoms.definition(a), Atom::Input { .. });
+        (!common.is_empty() && common.iter().all(input)).then_some((common, rest))
     }
 
     /// The `(t, c)` of [`Self::cut`]; `None` for the zero polynomial.

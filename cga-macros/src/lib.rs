@@ -49,8 +49,21 @@ use quote::quote;
 /// Runs the pipeline; any input becomes code or `compile_error!`, never a panic.
 fn pipeline(input: TokenStream) -> Result<emit::Emitted, syn::Error> {
     let block = parse::parse_block(input)?;
-    let expansion = expand::expand(&block)?;
+    let (expansion, named_a_multiple) = expand::expand(&block, true)?;
     let graph = optimise::optimise(&expansion);
+    // Naming a sum's multiples as multiples of its name usually pays, not always: where it
+    // happened, the block is expanded without it too, and the cheaper code kept.
+    let (expansion, graph) = if named_a_multiple {
+        let (plain, _) = expand::expand(&block, false)?;
+        let plain_graph = optimise::optimise(&plain);
+        if plain_graph.operations.cost() < graph.operations.cost() {
+            (plain, plain_graph)
+        } else {
+            (expansion, graph)
+        }
+    } else {
+        (expansion, graph)
+    };
     Ok(emit::emit(&expansion, graph))
 }
 

@@ -482,7 +482,7 @@ pub fn optimise(expansion: &Expansion) -> Optimised {
 impl OperationCount {
     /// The cost the optimiser minimises where it compares two forms of the same code: every
     /// operation, a division or call (square root, sine…) as four.
-    fn cost(&self) -> usize {
+    pub fn cost(&self) -> usize {
         self.additions
             + self.multiplications
             + self.negations

@@ -401,6 +401,33 @@ impl Polynomial {
         None
     }
 
+    /// `(m, q)` with `self = m · q`, `m` the monomial every term shares (each atom to the
+    /// power all its terms have it to, reciprocals included) and `q` the rest.
+    pub fn split_common_monomial(&self) -> (Monomial, Polynomial) {
+        let mut terms = self.terms.keys();
+        let Some(first) = terms.next() else {
+            return (Vec::new(), self.clone());
+        };
+        let mut common: Monomial = first.clone();
+        for monomial in terms {
+            common.retain_mut(|(atom, exponent)| match monomial.iter().find(|(a, _)| a == atom) {
+                // The power shared by both: the smaller in magnitude, where the signs agree.
+                Some(&(_, e)) if e.signum() == exponent.signum() => {
+                    *exponent = if e.abs() < exponent.abs() { e } else { *exponent };
+                    true
+                }
+                _ => false,
+            });
+        }
+        if common.is_empty() {
+            return (common, self.clone());
+        }
+        let inverse: Monomial = common.iter().map(|&(a, e)| (a, -e)).collect();
+        let rest =
+            Polynomial { terms: self.terms.iter().map(|(m, &c)| (multiply_monomials(m, &inverse), c)).collect() };
+        (common, rest)
+    }
+
     /// `1 / self` when that is again a polynomial (a single term); `None` otherwise.
     pub fn single_term_recip(&self) -> Option<Polynomial> {
         let (monomial, coefficient) = self.as_single_term()?;
@@ -730,6 +757,19 @@ mod tests {
         // A multiple only through a reciprocal the term does not have: no new division.
         let r = term(vec![(a, 1)], 1).add(&term(vec![(a, -1), (b, 2)], 1));
         assert_eq!(r.refolded(name, &definition), None);
+    }
+
+    #[test]
+    fn the_monomial_all_terms_share_splits_off() {
+        let (a, b, l, r) = (0, 1, 2, 3);
+        let term = |m: Monomial, c: i128| Polynomial::term(m, Rational::integer(c));
+        // 2 l² r⁻¹ a + 6 l³ r⁻¹ b = (l² r⁻¹) (2a + 6 l b).
+        let p = term(vec![(a, 1), (l, 2), (r, -1)], 2).add(&term(vec![(b, 1), (l, 3), (r, -1)], 6));
+        let rest = term(vec![(a, 1)], 2).add(&term(vec![(b, 1), (l, 1)], 6));
+        assert_eq!(p.split_common_monomial(), (vec![(l, 2), (r, -1)], rest));
+        // Powers of different signs share nothing; a sum without a common factor is itself.
+        let q = term(vec![(a, 1), (l, 1)], 1).add(&term(vec![(b, 1), (l, -1)], 1));
+        assert_eq!(q.split_common_monomial(), (Vec::new(), q.clone()));
     }
 
     #[test]
