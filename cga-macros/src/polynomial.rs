@@ -597,6 +597,8 @@ pub struct Atoms {
     square: Vec<Option<Polynomial>>,
     /// `a · b = value` for two different atoms (`sin(x/2) cos(x/2) = sin(x)/2`).
     products: Vec<(AtomId, AtomId, Polynomial)>,
+    /// `a / b = value` (`x / |c·x| = signum(c·x) / c`).
+    quotients: Vec<(AtomId, AtomId, Polynomial)>,
 }
 
 impl Atoms {
@@ -620,9 +622,18 @@ impl Atoms {
         let half = Rational::new(1, 2);
         let one = Polynomial::constant(Rational::ONE);
         let mut product = None;
+        let mut quotient = None;
         let square = match &atom {
             Atom::Call(ScalarFunction::Sqrt, p) => Some(p[0].clone()),
-            Atom::Call(ScalarFunction::Abs, p) => Some(p[0].mul(&p[0], self)),
+            Atom::Call(ScalarFunction::Abs, p) => {
+                // x / |c·x| = signum(c·x) / c for an atom x: a sign instead of a division
+                // (and defined at x = 0, where the quotient is 0/0).
+                if let Some(([(x, 1)], c)) = p[0].as_single_term().map(|(m, c)| (m.as_slice(), c)) {
+                    let (x, signum) = (*x, self.intern(Atom::call(ScalarFunction::Signum, p[0].clone())));
+                    quotient = c.recip().map(|inverse| (x, Polynomial::atom(signum).scale(inverse)));
+                }
+                Some(p[0].mul(&p[0], self))
+            }
             Atom::Call(ScalarFunction::Signum, _) => Some(one),
             Atom::Call(ScalarFunction::Sin, p) => match p[0].half_angle_double() {
                 Some(double) => {
@@ -659,6 +670,9 @@ impl Atoms {
         self.square.push(square);
         if let Some((other, value)) = product {
             self.products.push((other, id, value));
+        }
+        if let Some((numerator, value)) = quotient {
+            self.quotients.push((numerator, id, value));
         }
         id
     }
@@ -731,6 +745,18 @@ impl Atoms {
             let mut rest = monomial.clone();
             rest[i].1 -= 1;
             rest[j].1 -= 1;
+            rest.retain(|&(_, e)| e != 0);
+            return self.reduce(rest, coefficient).mul(value, self);
+        }
+        for (a, b, value) in &self.quotients {
+            let numerator = monomial.iter().position(|&(x, e)| x == *a && e >= 1);
+            let denominator = monomial.iter().position(|&(x, e)| x == *b && e <= -1);
+            let (Some(i), Some(j)) = (numerator, denominator) else {
+                continue;
+            };
+            let mut rest = monomial.clone();
+            rest[i].1 -= 1;
+            rest[j].1 += 1;
             rest.retain(|&(_, e)| e != 0);
             return self.reduce(rest, coefficient).mul(value, self);
         }

@@ -148,3 +148,17 @@ fn square_constants_leave_square_roots() {
 fn print_elbow_circle() {
     println!("{ELBOW_CIRCLE}");
 }
+
+/// `x / |x|` is a sign, not a division: `signum`, which is also defined at 0 (where the
+/// quotient is 0/0 = NaN), for any constant multiple inside the `abs`.
+#[test]
+fn a_value_over_its_absolute_value_is_its_sign() {
+    let sign = cga_expansion! { let s = x * y + z; s / abs(s) };
+    assert_eq!(sign.operations.divisions, 0, "{}", sign.source);
+    assert!(sign.source.contains("signum"), "{}", sign.source);
+    let scaled = cga_expansion! { let s = x * y + z; s / abs(-2.0 * s) };
+    assert_eq!(scaled.operations.divisions, 0, "{}", scaled.source);
+    let sign_of = |x: f64, y: f64, z: f64| cga! { let s = x * y + z; s / abs(-2.0 * s) };
+    assert_eq!((sign_of(2.0, 3.0, -1.0), sign_of(-2.0, 3.0, 1.0)), (0.5, -0.5));
+    assert!(sign_of(2.0, 3.0, -6.0).is_finite());
+}
