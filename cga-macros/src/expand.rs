@@ -34,6 +34,10 @@ pub const LET_TERMS: usize = 1;
 /// [`LET_TERMS`] for a `let` whose value is read only once.
 pub const ONCE_TERMS: usize = 2;
 
+/// The longest squared norm kept for value numbering (short ones are the ones worth finding
+/// again: a plane through the origin's `x² + y²`).
+const NORM_TERMS: usize = 4;
+
 /// A Rust value the block reads: a parameter of the generated function.
 pub struct Input {
     /// The parameter's name inside the generated function.
@@ -84,10 +88,16 @@ struct Expander<'a> {
     calls: Vec<String>,
     /// Helpers whose body had errors: reported at the first call, silent after.
     failed_helpers: Vec<String>,
-    /// Whether a sum's multiple by inputs is named as that multiple of the sum's name
-    /// ([`Expander::multiple_of_a_name`]), and whether that happened.
-    name_multiples: bool,
-    named_a_multiple: bool,
+    /// Whether the refinements are on — a sum's multiple by inputs named as that multiple of
+    /// the sum's name ([`Expander::multiple_of_a_name`]), values numbered against earlier
+    /// norms ([`Expander::shorter_equal`]) — and whether one changed anything.
+    refinements: bool,
+    refined: bool,
+    /// The squared norms (`scalar(v · reverse(v))`) of the values bound so far, short ones
+    /// only, each as simple as value numbering made it: what a later norm may equal.
+    norms: Vec<Polynomial>,
+    /// Sums proved equal to shorter polynomials: `(sum, shorter)`.
+    known_sums: Vec<(Polynomial, Polynomial)>,
 }
 
 /// `up(x) = x + ½|x|² einf + e0`.
@@ -126,10 +136,11 @@ fn uses_after(name: &str, statements: &[Let], tail: &[Expr]) -> usize {
     count + tail.iter().map(|t| reads(t, name)).sum::<usize>()
 }
 
-/// Evaluates a parsed block; with `name_multiples`, a sum's multiple by inputs is named as the
-/// multiple of the sum's name (see [`Expander::cut`]). Also says whether that happened: it
-/// usually makes the code cheaper, not always, so the pipeline compares.
-pub fn expand(block: &Block, name_multiples: bool) -> Result<(Expansion, bool), syn::Error> {
+/// Evaluates a parsed block; with `refinements`, a sum's multiple by inputs is named as the
+/// multiple of the sum's name (see [`Expander::cut`]) and values are numbered against the
+/// norms of earlier ones ([`Expander::shorter_equal`]). Also says whether a refinement changed
+/// anything: they usually make the code cheaper, not always, so the pipeline compares.
+pub fn expand(block: &Block, refinements: bool) -> Result<(Expansion, bool), syn::Error> {
     let mut expander = Expander {
         atoms: Atoms::default(),
         inputs: Vec::new(),
@@ -140,8 +151,10 @@ pub fn expand(block: &Block, name_multiples: bool) -> Result<(Expansion, bool), 
         helpers: HashMap::new(),
         calls: Vec::new(),
         failed_helpers: Vec::new(),
-        name_multiples,
-        named_a_multiple: false,
+        refinements,
+        refined: false,
+        norms: Vec::new(),
+        known_sums: Vec::new(),
     };
     for helper in &block.helpers {
         expander.helpers.insert(helper.name.to_string(), helper);
@@ -153,13 +166,13 @@ pub fn expand(block: &Block, name_multiples: bool) -> Result<(Expansion, bool), 
             outputs.push(output);
         }
     }
-    let Expander { atoms, inputs, mut errors, choices, named_a_multiple, .. } = expander;
+    let Expander { atoms, inputs, mut errors, choices, refined, .. } = expander;
     if outputs.len() != block.tail.len() && errors.is_empty() {
         // A failed value always reports why; this only guards against a silent failure.
         errors.spanned(&block.tail_tokens, "the block's value could not be computed");
     }
     errors.into_result()?;
-    Ok((Expansion { atoms, inputs, outputs, tuple: block.tail.len() > 1, choices }, named_a_multiple))
+    Ok((Expansion { atoms, inputs, outputs, tuple: block.tail.len() > 1, choices }, refined))
 }
 
 impl<'a> Expander<'a> {
@@ -199,6 +212,7 @@ impl<'a> Expander<'a> {
                     ));
                 }
                 self.learn_null_fact(&shown, &value);
+                self.learn_norm(&value);
                 Binding::Value { value, ty }
             }
             Binding::Poisoned => Binding::Poisoned,
@@ -481,8 +495,8 @@ impl<'a> Expander<'a> {
         // find their sum named (a point pair's `e1inf` is `L2²` times its `e01`). A change of
         // order changes the code, so it counts as using the rule (the pipeline compares).
         let multiple: Vec<bool> =
-            null.values().map(|p| self.name_multiples && self.inputs_multiple(p).is_some()).collect();
-        self.named_a_multiple |= multiple.iter().zip(&chosen).any(|(&m, &c)| m && c);
+            null.values().map(|p| self.refinements && self.inputs_multiple(p).is_some()).collect();
+        self.refined |= multiple.iter().zip(&chosen).any(|(&m, &c)| m && c);
         let mut cut: Vec<_> = null.into_iter().zip(chosen).collect();
         for deferred in [false, true] {
             for (((_, p), chosen), &is_multiple) in cut.iter_mut().zip(&multiple) {
@@ -507,7 +521,8 @@ impl<'a> Expander<'a> {
         let mut found = Vec::new();
         let mut numbered = Vec::new();
         for (blade, p) in null {
-            match identity::simpler_equal(&p, &self.atoms) {
+            let p = self.with_known_sums(p);
+            match self.shorter_equal(&p, false) {
                 Some(single) => {
                     found.push(blade.name());
                     numbered.push((blade, single));
@@ -571,6 +586,51 @@ impl<'a> Expander<'a> {
         ));
     }
 
+    /// Keeps a bound value's squared norm, as short as value numbering makes it, for later
+    /// norms to be compared with.
+    fn learn_norm(&mut self, value: &Multivector) {
+        if !self.refinements {
+            return;
+        }
+        let norm = value.product(&value.reverse(), Product::Scalar, &self.atoms).coefficient(0);
+        let norm = self.with_known_sums(norm);
+        let norm = self.shorter_equal(&norm, true).unwrap_or(norm);
+        if !norm.is_zero() && norm.len() <= NORM_TERMS && !self.norms.contains(&norm) {
+            self.norms.push(norm);
+        }
+    }
+
+    /// `identity::simpler_equal` with the norms known (`as_long`: also an equal one as long
+    /// without named temporaries, for norms and radicands, whose value is all that is used:
+    /// a let's coefficients keep their names, which later norms are written in); a sum found
+    /// equal to a shorter one is
+    /// also remembered, so that its multiples inside later polynomials are replaced too
+    /// ([`Self::with_known_sums`]).
+    fn shorter_equal(&mut self, p: &Polynomial, as_long: bool) -> Option<Polynomial> {
+        let norms: &[Polynomial] = if self.refinements { &self.norms } else { &[] };
+        let shorter = identity::simpler_equal(p, &self.atoms, norms, as_long)?;
+        if self.refinements && p.len() >= 2 && !self.known_sums.iter().any(|(pattern, _)| pattern == p) {
+            self.known_sums.push((p.clone(), shorter.clone()));
+            self.refined = true;
+        }
+        Some(shorter)
+    }
+
+    /// `p` with every multiple of a sum known to equal a shorter polynomial replaced by that
+    /// multiple of it (a rotated plane's `x'² + y'² + z'²` inside a discriminant is the
+    /// plane's `x² + y²`).
+    fn with_known_sums(&self, mut p: Polynomial) -> Polynomial {
+        // Each replacement shortens p or leaves its length, and patterns are in later names
+        // than their replacements; the bound only guards against a cycle of equal lengths.
+        for _ in 0..4 * self.known_sums.len() {
+            let Some(replaced) = self.known_sums.iter().find_map(|(pattern, by)| p.replaced(pattern, by)) else {
+                break;
+            };
+            p = replaced;
+        }
+        p
+    }
+
     /// `p` as `c · t` with `t` a named temporary for `p / c`. The scale is pulled out so that
     /// `p`, `−p` and `2p` share one temporary and still cancel against each other. Where `p`
     /// is a product of inputs and a sum already named (`L2²·q` after `q`), it is that product
@@ -578,7 +638,7 @@ impl<'a> Expander<'a> {
     /// multiple of a named sum of squares, which the optimiser reads back as the name.
     fn cut(&mut self, p: &Polynomial) -> Polynomial {
         if let Some(product) = self.multiple_of_a_name(p) {
-            self.named_a_multiple = true;
+            self.refined = true;
             return product;
         }
         match self.scaled_temporary(p) {
@@ -591,7 +651,7 @@ impl<'a> Expander<'a> {
     /// positive powers (not of a sine, a root or a reciprocal, whose facts would follow the
     /// name into every product).
     fn multiple_of_a_name(&self, p: &Polynomial) -> Option<Polynomial> {
-        if !self.name_multiples {
+        if !self.refinements {
             return None;
         }
         let (common, rest) = self.inputs_multiple(p)?;
@@ -1350,6 +1410,13 @@ impl<'a> Expander<'a> {
                 return Some(Polynomial::constant(root));
             }
         }
+        // A radicand equal to a shorter polynomial (an earlier norm) is that one.
+        let s = if self.refinements {
+            let s = self.with_known_sums(s);
+            self.shorter_equal(&s, true).unwrap_or(s)
+        } else {
+            s
+        };
         // A sum is named first, so `√t · √t = t` and `1/√t² = 1/t` are monomials and `1/t`
         // cancels against the sum it divides (`Polynomial::cancel_named_divisors`).
         let s = if s.len() > 1 { self.cut(&s) } else { s };

@@ -281,12 +281,15 @@ fn reconstruct(v: u64) -> Option<Rational> {
 /// that matches is proved with [`is_zero`].
 const SCREENING_POINTS: usize = 3;
 
-/// A single term equal to `p` (value numbering modulo the algebra): `c · m` with `m` 1, an
-/// atom, its square or reciprocal, or a product of two atoms (`|p_e|²` found to be `L1²`).
-/// Candidates are screened by their ratio to `p` at a few points (a rational the ratio
-/// reconstructs to) and the one found is proved by [`is_zero`]`(p − c·m)`, so the guarantee
-/// is that test's.
-pub fn simpler_equal(p: &Polynomial, atoms: &Atoms) -> Option<Polynomial> {
+/// A shorter polynomial equal to `p` (value numbering modulo the algebra): a single term
+/// `c · m` with `m` 1, an atom, its square or reciprocal, or a product of two atoms
+/// (`|p_e|²` found to be `L1²`), or `c · N` or `c · a · N` for one of the `known` polynomials
+/// `N` (the squared norms of earlier values: a rotated plane's is the plane's, the
+/// sandwich keeps it) and an atom `a` — with fewer terms than `p`, or with `as_long` as many
+/// but no named temporary. Candidates are screened by their ratio to `p` at a few
+/// points (a rational the ratio reconstructs to) and the one found is proved by
+/// [`is_zero`]`(p − c·m)`, so the guarantee is that test's.
+pub fn simpler_equal(p: &Polynomial, atoms: &Atoms, known: &[Polynomial], as_long: bool) -> Option<Polynomial> {
     if p.len() < 2 || !names_a_temporary(p, atoms) {
         return None;
     }
@@ -295,38 +298,109 @@ pub fn simpler_equal(p: &Polynomial, atoms: &Atoms) -> Option<Polynomial> {
     if points.len() < SCREENING_POINTS {
         return None;
     }
+    let values: Vec<u64> = points.iter().map(|(_, v)| *v).collect();
+    // 0 at the points: every candidate's multiple would be 0, so only 0 itself is tried.
+    if values.iter().all(|&v| v == 0) {
+        return is_zero(p, atoms).then(Polynomial::zero);
+    }
     let count = atoms.len() as AtomId;
-    let monomial = |m: Vec<(AtomId, i32)>| Polynomial::term(m, Rational::ONE);
-    let mut candidates = vec![Polynomial::constant(Rational::ONE)];
-    for a in 0..count {
-        candidates.extend([monomial(vec![(a, 1)]), monomial(vec![(a, 2)]), monomial(vec![(a, -1)])]);
-    }
-    for a in 0..count {
-        for b in a + 1..count {
-            candidates.push(monomial(vec![(a, 1), (b, 1)]));
-        }
-    }
-    'candidates: for candidate in &candidates {
-        let mut ratio = None;
-        for (point, value) in &mut points {
-            let Ok(m) = point.polynomial(candidate) else {
-                continue 'candidates;
-            };
-            let Some(inverse) = inverse(m) else {
-                continue 'candidates;
-            };
-            let r = mul(*value, inverse);
-            if ratio.is_some_and(|x| x != r) {
-                continue 'candidates;
+    // Every atom's value at the points (None where one is 0 or cannot be evaluated), and its
+    // reciprocal: the candidates are screened by field arithmetic on these, not by evaluating
+    // each candidate polynomial (a block has thousands of atoms, so millions of pairs).
+    let atom_values: Vec<Option<Vec<u64>>> = (0..count)
+        .map(|a| points.iter_mut().map(|(point, _)| point.atom(a).ok().filter(|&x| x != 0)).collect())
+        .collect();
+    let inverses: Vec<Option<Vec<u64>>> =
+        atom_values.iter().map(|v| v.as_ref().map(|v| v.iter().map(|&x| inverse(x).unwrap_or(0)).collect())).collect();
+    // The constant c with target = c · candidate at every point, if there is one.
+    let ratio = |target: &[u64], candidate: &[u64]| -> Option<u64> {
+        let mut common = None;
+        for (&t, &c) in target.iter().zip(candidate) {
+            let r = mul(t, inverse(c)?);
+            if common.is_some_and(|x| x != r) {
+                return None;
             }
-            ratio = Some(r);
+            common = Some(r);
         }
-        let Some(c) = ratio.and_then(reconstruct) else {
+        common
+    };
+    let monomial = |m: Vec<(AtomId, i32)>| Polynomial::term(m, Rational::ONE);
+    // Candidates in a fixed order: 1; each atom, its square, its reciprocal; products of two;
+    // then the known polynomials and their products with an atom. The first proved is taken.
+    let try_candidate = |candidate: Polynomial, r: u64| -> Option<Polynomial> {
+        if r == 0 {
+            return None;
+        }
+        let equal = candidate.scale(reconstruct(r)?);
+        // Simpler: fewer terms, or (with `as_long`) as many without a named temporary (a
+        // turned plane's norm as the plane's, which needs neither the turn nor the turned
+        // coefficients).
+        let simpler = equal.len() < p.len() || (as_long && equal.len() == p.len() && !names_a_temporary(&equal, atoms));
+        (simpler && is_zero(&p.sub(&equal), atoms)).then_some(equal)
+    };
+    let ones = vec![1; values.len()];
+    if let Some(found) = ratio(&values, &ones).and_then(|r| try_candidate(Polynomial::constant(Rational::ONE), r)) {
+        return Some(found);
+    }
+    for a in 0..count {
+        let (Some(x), Some(inverse_x)) = (&atom_values[a as usize], &inverses[a as usize]) else {
             continue;
         };
-        let equal = candidate.scale(c);
-        if equal.len() < p.len() && is_zero(&p.sub(&equal), atoms) {
-            return Some(equal);
+        let square: Vec<u64> = x.iter().map(|&x| mul(x, x)).collect();
+        for (form, candidate) in [(x, (a, 1)), (&square, (a, 2)), (inverse_x, (a, -1))] {
+            if let Some(found) = ratio(&values, form).and_then(|r| try_candidate(monomial(vec![candidate]), r)) {
+                return Some(found);
+            }
+        }
+    }
+    // Products a·b (a < b): p / a must be a multiple of b, found by b's projective key.
+    let key = |v: &[u64]| -> Option<Vec<u64>> {
+        let first = inverse(*v.first()?)?;
+        Some(v[1..].iter().map(|&x| mul(x, first)).collect())
+    };
+    let mut by_key: HashMap<Vec<u64>, Vec<AtomId>> = HashMap::new();
+    for b in 0..count {
+        if let Some(k) = atom_values[b as usize].as_ref().and_then(|v| key(v)) {
+            by_key.entry(k).or_default().push(b);
+        }
+    }
+    for a in 0..count {
+        let Some(inverse_a) = &inverses[a as usize] else {
+            continue;
+        };
+        let quotient: Vec<u64> = values.iter().zip(inverse_a).map(|(&v, &i)| mul(v, i)).collect();
+        let Some(partners) = key(&quotient).and_then(|k| by_key.get(&k)) else {
+            continue;
+        };
+        for &b in partners.iter().filter(|&&b| b > a) {
+            let Some(y) = &atom_values[b as usize] else {
+                continue;
+            };
+            if let Some(found) = ratio(&quotient, y).and_then(|r| try_candidate(monomial(vec![(a, 1), (b, 1)]), r)) {
+                return Some(found);
+            }
+        }
+    }
+    for n in known.iter().filter(|n| n.len() < p.len() || (as_long && n.len() == p.len())) {
+        let evaluated: Option<Vec<u64>> =
+            points.iter_mut().map(|(point, _)| point.polynomial(n).ok().filter(|&x| x != 0)).collect();
+        let Some(evaluated) = evaluated else {
+            continue;
+        };
+        if let Some(found) = ratio(&values, &evaluated).and_then(|r| try_candidate(n.clone(), r)) {
+            return Some(found);
+        }
+        let quotient: Vec<u64> =
+            values.iter().zip(&evaluated).map(|(&v, &e)| mul(v, inverse(e).unwrap_or(0))).collect();
+        for a in 0..count {
+            let Some(x) = &atom_values[a as usize] else {
+                continue;
+            };
+            if let Some(r) = ratio(&quotient, x) {
+                if let Some(found) = try_candidate(n.mul(&monomial(vec![(a, 1)]), atoms), r) {
+                    return Some(found);
+                }
+            }
         }
     }
     None

@@ -49,11 +49,12 @@ use quote::quote;
 /// Runs the pipeline; any input becomes code or `compile_error!`, never a panic.
 fn pipeline(input: TokenStream) -> Result<emit::Emitted, syn::Error> {
     let block = parse::parse_block(input)?;
-    let (expansion, named_a_multiple) = expand::expand(&block, true)?;
+    let (expansion, refined) = expand::expand(&block, true)?;
     let graph = optimise::optimise(&expansion);
-    // Naming a sum's multiples as multiples of its name usually pays, not always: where it
-    // happened, the block is expanded without it too, and the cheaper code kept.
-    let (expansion, graph) = if named_a_multiple {
+    // The refinements (a sum's multiples named as multiples of its name, values numbered
+    // against earlier norms) usually pay, not always: where one changed anything, the block
+    // is expanded without them too, and the cheaper code kept.
+    let (expansion, graph) = if refined {
         let (plain, _) = expand::expand(&block, false)?;
         let plain_graph = optimise::optimise(&plain);
         if plain_graph.operations.cost() < graph.operations.cost() {

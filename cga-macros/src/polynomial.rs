@@ -372,8 +372,16 @@ impl Polynomial {
     /// sum written out is read back as the name (`L1²|n|² + …` with `|n|²` named). Exact
     /// monomial arithmetic, no rewrite facts. `None` where no multiple of it is there.
     pub fn refolded(&self, name: AtomId, definition: &Polynomial) -> Option<Polynomial> {
-        let (first, first_coefficient) = definition.terms().next()?;
-        if definition.len() < 2 || self.len() < definition.len() {
+        self.replaced(definition, &Polynomial::atom(name))
+    }
+
+    /// Where `self` holds `r·q·pattern` as a sum of its terms (`q` a monomial, `r` a
+    /// rational), the same value with that sum replaced by `r·q·replacement` (for a pattern
+    /// and replacement known to be equal: [`Self::refolded`], and a norm found shorter).
+    /// Exact monomial arithmetic, no rewrite facts. `None` where no multiple is there.
+    pub fn replaced(&self, pattern: &Polynomial, replacement: &Polynomial) -> Option<Polynomial> {
+        let (first, first_coefficient) = pattern.terms().next()?;
+        if pattern.len() < 2 || self.len() < pattern.len() {
             return None;
         }
         let inverse_first: Monomial = first.iter().map(|&(a, e)| (a, -e)).collect();
@@ -386,15 +394,16 @@ impl Polynomial {
                 continue;
             }
             let ratio = coefficient.mul(first_coefficient.recip()?);
-            let matches = definition
-                .terms()
-                .all(|(m, c)| self.terms.get(&multiply_monomials(&quotient, m)) == Some(&ratio.mul(c)));
+            let matches =
+                pattern.terms().all(|(m, c)| self.terms.get(&multiply_monomials(&quotient, m)) == Some(&ratio.mul(c)));
             if matches {
                 let mut folded = self.clone();
-                for (m, c) in definition.terms() {
+                for (m, c) in pattern.terms() {
                     folded.add_term(multiply_monomials(&quotient, m), ratio.mul(c).neg());
                 }
-                folded.add_term(multiply_monomials(&quotient, &vec![(name, 1)]), ratio);
+                for (m, c) in replacement.terms() {
+                    folded.add_term(multiply_monomials(&quotient, m), ratio.mul(c));
+                }
                 return Some(folded);
             }
         }

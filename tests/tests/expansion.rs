@@ -162,3 +162,19 @@ fn a_value_over_its_absolute_value_is_its_sign() {
     assert_eq!((sign_of(2.0, 3.0, -1.0), sign_of(-2.0, 3.0, 1.0)), (0.5, -0.5));
     assert!(sign_of(2.0, 3.0, -6.0).is_finite());
 }
+
+/// A sandwich keeps norms, and the macro sees it through the names: the turned plane's norm
+/// is the plane's, so the block needs neither the rotor's angle nor the turned coefficients
+/// (found by value numbering against the norms of earlier values, proved by evaluation).
+#[test]
+fn a_rotated_value_keeps_its_norm() {
+    let norm = cga_expansion! {
+        let r: Rotor = cos(a) + sin(a) * e12;
+        let plane: DualPlane = x * e1 + y * e2 + z * e3 + d * einf;
+        let turned = r * plane * reverse(r);
+        sqrt(scalar(turned * reverse(turned)))
+    };
+    let ops = norm.operations;
+    assert_eq!((ops.trigonometric, ops.square_roots), (0, 1), "{}", norm.source);
+    assert!(ops.multiplications <= 3, "{}", norm.source);
+}

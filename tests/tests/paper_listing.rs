@@ -79,13 +79,14 @@ fn the_listing_agrees_with_the_dense_reference() {
 /// Today's cost of the listing as written (763 mul / 609 add before `let`s were named
 /// automatically, 187 / 75 before named divisors cancelled, 117 before square constants left
 /// the roots, 107 / 42 before a sum's multiples by inputs were named as multiples of its
-/// name, 105 / 7 div before `x / |x|` became a sign): a bound that may only go down (issue 10's target is Maple's 82 mul / 42 add /
+/// name, 105 / 7 div before `x / |x|` became a sign, 102 / 40 before values were numbered
+/// against earlier norms): a bound that may only go down (issue 10's target is Maple's 82 mul / 42 add /
 /// 5 div / 7 sqrt, the goal the hand-tuned block's 65 / 27 / 4 / 4).
 #[test]
 fn the_listing_costs_no_more_than_today() {
     let ops = PAPER_LISTING.operations;
     println!("{ops}");
-    assert!(ops.multiplications <= 102 && ops.additions <= 40, "{ops}");
+    assert!(ops.multiplications <= 94 && ops.additions <= 36, "{ops}");
     assert!(ops.divisions <= 6 && ops.square_roots <= 8, "{ops}");
 }
 
