@@ -16,8 +16,11 @@
 //!
 //! The symbolic half of the optimiser works while expanding, because its facts are made
 //! there: `expand` names a `let`'s sums, cancels named divisors, numbers values modulo the
-//! algebra (`identity::simpler_equal`) and learns a named null vector's fact; `optimise`
-//! builds and factors the graph of what remains.
+//! algebra (`identity::simpler_equal`, against earlier values' norms too) and learns a named
+//! null vector's fact; `optimise` builds and factors the graph of what remains. Where the
+//! refinements that do not always pay changed anything (norm numbering, a sum's multiples
+//! named through its name), the block is expanded again without them and the cheaper graph
+//! kept.
 //!
 //! Before the stages, `modules` hands a block that says `use name;` to the `cga_module!`'s
 //! macro, which pastes its helpers in and hands it back. Beside the stages: `errors` (every
