@@ -204,6 +204,7 @@ impl<'a> Expander<'a> {
                 // named, the f32 solve took 34 ns instead of 31).
                 let terms = if uses <= 1 { ONCE_TERMS } else { LET_TERMS };
                 let (value, named) = self.bounded(value, terms);
+                let value = self.products_named(value);
                 if !named.is_empty() {
                     self.choices.push(format!(
                         "`{shown}`: the sum{} in {} named (computed once, then multiplied as a number)",
@@ -510,6 +511,29 @@ impl<'a> Expander<'a> {
         (blade::from_null_basis(cut), named)
     }
 
+    /// With the refinements, a coefficient that is a product of calls (`signum(s)·√t`, a half
+    /// angle's root times a sign) named: the later products multiply one number (a rotor's
+    /// e21 coefficient in three products of the shoulder's rotor, one multiplication each
+    /// instead of two).
+    fn products_named(&mut self, value: Multivector) -> Multivector {
+        if !self.refinements {
+            return value;
+        }
+        let null = blade::to_null_basis(&value);
+        let product = |p: &Polynomial, atoms: &Atoms| {
+            p.as_single_term().is_some_and(|(m, _)| {
+                m.len() >= 2 && m.iter().all(|&(a, e)| e == 1 && matches!(atoms.definition(a), Atom::Call(..)))
+            })
+        };
+        if !null.values().any(|p| product(p, &self.atoms)) {
+            return value;
+        }
+        self.refined = true;
+        let named: Vec<_> =
+            null.into_iter().map(|(b, p)| if product(&p, &self.atoms) { (b, self.cut(&p)) } else { (b, p) }).collect();
+        blade::from_null_basis(named)
+    }
+
     /// Each coefficient (in the null basis) that equals a single term — a constant, an atom,
     /// a square, a product of two — replaced by it (`identity::simpler_equal`): a point's
     /// `einf` coefficient that is `½L1²` through the spheres it was cut from becomes `½L1²`.
@@ -802,7 +826,12 @@ impl<'a> Expander<'a> {
             self.errors.spanned(&divisor_expr.tokens, "division by a value that is exactly 0");
             return None;
         }
-        let inverse = match divisor.single_term_recip() {
+        // With the refinements, a product of several values divides as one name: one division
+        // (`1/(L1·L2)`), not one per factor.
+        let product = self.refinements
+            && divisor.as_single_term().is_some_and(|(m, _)| m.len() >= 2 && m.iter().all(|&(_, e)| e > 0));
+        self.refined |= product;
+        let inverse = match divisor.single_term_recip().filter(|_| !product) {
             Some(inverse) => inverse,
             None => {
                 // divisor = c · t, so 1/divisor = t⁻¹ / c.

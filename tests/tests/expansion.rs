@@ -178,3 +178,13 @@ fn a_rotated_value_keeps_its_norm() {
     assert_eq!((ops.trigonometric, ops.square_roots), (0, 1), "{}", norm.source);
     assert!(ops.multiplications <= 3, "{}", norm.source);
 }
+
+/// A division by a product of values is one division, not one per factor: `1/(a·b)`.
+#[test]
+fn a_product_divides_once() {
+    let quotient = cga_expansion! { let v: Vector = (x * e1 + y * e2) / (a * b); v };
+    assert_eq!(quotient.operations.divisions, 1, "{}", quotient.source);
+    let value = |x: f64, y: f64, a: f64, b: f64| cga! { let v: Vector = (x * e1 + y * e2) / (a * b); v };
+    let v = value(3.0, -6.0, 2.0, 1.5);
+    assert!((v.e1 - 1.0).abs() < 1e-15 && (v.e2 + 2.0).abs() < 1e-15);
+}

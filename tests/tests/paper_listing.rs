@@ -80,14 +80,15 @@ fn the_listing_agrees_with_the_dense_reference() {
 /// automatically, 187 / 75 before named divisors cancelled, 117 before square constants left
 /// the roots, 107 / 42 before a sum's multiples by inputs were named as multiples of its
 /// name, 105 / 7 div before `x / |x|` became a sign, 102 / 40 before values were numbered
-/// against earlier norms): a bound that may only go down (issue 10's target is Maple's 82 mul / 42 add /
+/// against earlier norms, 94 / 6 div before a product of calls was named and a product
+/// divided once): a bound that may only go down (issue 10's target is Maple's 82 mul / 42 add /
 /// 5 div / 7 sqrt, the goal the hand-tuned block's 65 / 27 / 4 / 4).
 #[test]
 fn the_listing_costs_no_more_than_today() {
     let ops = PAPER_LISTING.operations;
     println!("{ops}");
-    assert!(ops.multiplications <= 94 && ops.additions <= 36, "{ops}");
-    assert!(ops.divisions <= 6 && ops.square_roots <= 8, "{ops}");
+    assert!(ops.multiplications <= 93 && ops.additions <= 36, "{ops}");
+    assert!(ops.divisions <= 5 && ops.square_roots <= 8, "{ops}");
 }
 
 /// Issue 10's precision rule on the listing: in f32, over the benchmark's targets, the expansion
