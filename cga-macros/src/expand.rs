@@ -98,6 +98,8 @@ struct Expander<'a> {
     norms: Vec<Polynomial>,
     /// Sums proved equal to shorter polynomials: `(sum, shorter)`.
     known_sums: Vec<(Polynomial, Polynomial)>,
+    /// The `let` being evaluated (for the choices reported).
+    current_let: String,
 }
 
 /// `up(x) = x + ½|x|² einf + e0`.
@@ -155,6 +157,7 @@ pub fn expand(block: &Block, refinements: bool) -> Result<(Expansion, bool), syn
         refined: false,
         norms: Vec::new(),
         known_sums: Vec::new(),
+        current_let: String::new(),
     };
     for helper in &block.helpers {
         expander.helpers.insert(helper.name.to_string(), helper);
@@ -185,6 +188,7 @@ impl<'a> Expander<'a> {
                 self.errors.spanned(&statement.name, format!("`{name}` is a blade name and cannot be rebound"));
                 continue;
             }
+            self.current_let = format!("{scope}{name}");
             let binding = self.evaluate_let(statement.ty.as_ref(), &statement.value);
             let uses = uses_after(&name, &statements[i + 1..], tail);
             self.bind(name, binding, uses, scope);
@@ -542,22 +546,33 @@ impl<'a> Expander<'a> {
         if null.values().all(|p| p.len() < 2) {
             return value;
         }
-        let mut found = Vec::new();
+        let (mut found, mut through_norms) = (Vec::new(), Vec::new());
         let mut numbered = Vec::new();
         for (blade, p) in null {
-            let p = self.with_known_sums(p);
-            match self.shorter_equal(&p, false) {
+            let replaced = self.with_known_sums(p.clone());
+            match self.shorter_equal(&replaced, false) {
                 Some(single) => {
-                    found.push(blade.name());
+                    if single.len() <= 1 && replaced == p { &mut found } else { &mut through_norms }.push(blade.name());
                     numbered.push((blade, single));
                 }
-                None => numbered.push((blade, p)),
+                None => {
+                    if replaced != p {
+                        through_norms.push(blade.name());
+                    }
+                    numbered.push((blade, replaced));
+                }
             }
         }
         if !found.is_empty() {
             self.choices.push(format!(
                 "`{name}`: the {} coefficient(s) found equal to a single term of earlier values (value numbering)",
                 found.join(" ")
+            ));
+        }
+        if !through_norms.is_empty() {
+            self.choices.push(format!(
+                "`{name}`: the {} coefficient(s) found equal to a shorter form through an earlier value's norm (value numbering)",
+                through_norms.join(" ")
             ));
         }
         blade::from_null_basis(numbered)
@@ -1441,8 +1456,15 @@ impl<'a> Expander<'a> {
         }
         // A radicand equal to a shorter polynomial (an earlier norm) is that one.
         let s = if self.refinements {
-            let s = self.with_known_sums(s);
-            self.shorter_equal(&s, true).unwrap_or(s)
+            let numbered = self.with_known_sums(s.clone());
+            let numbered = self.shorter_equal(&numbered, true).unwrap_or(numbered);
+            if numbered != s {
+                self.choices.push(format!(
+                    "`{}`: a square root's radicand found equal to a shorter form through earlier norms (value numbering)",
+                    self.current_let
+                ));
+            }
+            numbered
         } else {
             s
         };

@@ -58,11 +58,23 @@ fn pipeline(input: TokenStream) -> Result<emit::Emitted, syn::Error> {
     // against earlier norms) usually pay, not always: where one changed anything, the block
     // is expanded without them too, and the cheaper code kept.
     let (expansion, graph) = if refined {
-        let (plain, _) = expand::expand(&block, false)?;
+        let (mut plain, _) = expand::expand(&block, false)?;
         let plain_graph = optimise::optimise(&plain);
-        if plain_graph.operations.cost() < graph.operations.cost() {
+        let (with, without) = (graph.operations.cost(), plain_graph.operations.cost());
+        if without < with {
+            plain.choices.push(format!(
+                "the refinements (norm numbering, names' multiples, products as one number) tried and dropped: \
+                 {without} operations without them against {with} with"
+            ));
             (plain, plain_graph)
+        } else if with == without {
+            (expansion, graph)
         } else {
+            let mut expansion = expansion;
+            expansion.choices.push(format!(
+                "the refinements (norm numbering, names' multiples, products as one number) kept: {with} \
+                 operations (a division or call as four) against {without} without them"
+            ));
             (expansion, graph)
         }
     } else {

@@ -133,3 +133,20 @@ fn the_expansion_is_as_accurate_as_step_by_step_evaluation_in_f32() {
     let (nan, misses) = (expanded.1 <= stepwise.1, 2 * expanded.2 <= 3 * stepwise.2);
     assert!(worst && nan && misses, "expanded {expanded:?} vs step by step {stepwise:?}");
 }
+
+/// Issue 10's transparency: the expansion reports what the optimiser chose, the norm
+/// numbering (the turned swivel plane's norm is the plane's) and the best of two among them.
+#[test]
+fn the_listing_reports_what_the_optimiser_chose() {
+    let choices = PAPER_LISTING.choices;
+    assert!(
+        choices
+            .contains("`norm_pi_swivel`: a square root's radicand found equal to a shorter form through earlier norms"),
+        "{choices}"
+    );
+    assert!(choices.contains("`norm_einf_pp`: the scalar coefficient(s) found equal to a shorter form"), "{choices}");
+    assert!(
+        choices.contains("the refinements (norm numbering, names' multiples, products as one number) kept"),
+        "{choices}"
+    );
+}
