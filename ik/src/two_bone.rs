@@ -245,6 +245,22 @@ macro_rules! two_bone {
                 let across = hinge.reject_from_normalized(along).try_normalize().unwrap_or_else(|| along.any_orthonormal_vector());
                 let current = $Quat::from_rotation_axes(-across, across.cross(along), along);
                 let model = pose.shoulder * current.conjugate();
+                // A hinge that is not perpendicular to both bones bends the forearm out of the
+                // plane the kernel solved in: the end would miss by about the skew angle times
+                // the reach. Turned by the shortest arc from where the end goes to the solved
+                // wrist, it misses only in distance, by the square of that angle.
+                let skewed = hinge.dot(upper).abs() > PARALLEL * l1 || hinge.dot(lower).abs() > PARALLEL * l2;
+                let model = if skewed {
+                    let (h, c, s) = (hinge, cos_turn, sin_turn);
+                    let lower_bent = lower * c + h.cross(lower) * s + h * (h.dot(lower) * (1.0 - c));
+                    let (_, wrist) = arm.forward(&pose);
+                    match ((model * (upper + lower_bent)).try_normalize(), wrist.try_normalize()) {
+                        (Some(from), Some(to)) => $Quat::from_rotation_arc(from, to) * model,
+                        _ => model,
+                    }
+                } else {
+                    model
+                };
                 // In the start joint's local space. Its matrix is k·O, O orthogonal with the
                 // columns made unit; conjugated by O, the turn about v is the turn about Oᵀ v,
                 // the other way round (about −Oᵀ v) where O mirrors.

@@ -252,6 +252,36 @@ fn scaled_and_mirroring_joints_are_solved() {
     }
 }
 
+/// A hinge axis a little off the bones' normal (as rigs have): the mid joint bends about it,
+/// which moves the end out of the kernel's plane, and the chain still points at the target,
+/// missing only in distance, by about the square of the skew times the reach (the end would
+/// miss by the skew times the reach without the final arc).
+#[test]
+fn a_skewed_hinge_still_points_at_the_target() {
+    let rotation = Quat::from_rotation_y(0.7) * Quat::from_rotation_x(-0.4);
+    let (position, l1, bend, l2) = (Vec3::new(0.5, 1.0, -0.2), 1.2f32, 0.8, 1.0f32);
+    let model = |start_correction: Quat, mid_correction: Quat| {
+        let start = Mat4::from_rotation_translation(rotation * start_correction, position);
+        let mid = start * Mat4::from_rotation_translation(Quat::from_rotation_z(bend) * mid_correction, Vec3::Y * l1);
+        (start, mid, mid * Mat4::from_translation(Vec3::Y * l2))
+    };
+    let (start, mid, end) = model(Quat::IDENTITY, Quat::IDENTITY);
+    for skew in [0.02f32, 0.05, 0.1, 0.2] {
+        for (axis, direction) in [(Vec3::X, Vec3::new(0.3, 0.8, 0.5)), (Vec3::Y, Vec3::new(-0.6, 0.1, 0.7))] {
+            let mid_axis = Quat::from_axis_angle(axis, skew) * -Vec3::Z;
+            let target = position + direction.normalize() * 1.5;
+            let job =
+                TwoBoneIk { start, mid, end, target, pole: Vec3::X, mid_axis, twist: 0.0, soften: 1.0, weight: 1.0 };
+            let out = job.solve().unwrap();
+            let (_, _, moved) = model(out.start, out.mid);
+            let reached = moved.w_axis.truncate() - position;
+            assert!(reached.normalize().dot(direction.normalize()) > 1.0 - 1e-6, "skew {skew}: {reached}");
+            assert!(moved.w_axis.truncate().distance(target) <= skew * skew * (l1 + l2), "skew {skew}: {reached}");
+            assert!(out.mid.xyz().normalize_or_zero().cross(mid_axis).length() <= 1e-4, "{:?}", out.mid);
+        }
+    }
+}
+
 #[test]
 fn invalid_jobs_are_typed_errors() {
     let chain = bind_chain();
