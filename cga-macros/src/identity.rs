@@ -91,12 +91,6 @@ fn integer(n: i128) -> u64 {
     r as u64
 }
 
-/// A rational in the field (`None` for an overflowed one or a denominator divisible by q).
-fn rational(r: Rational) -> Option<u64> {
-    let (num, den) = r.parts()?;
-    Some(mul(integer(num), inverse(integer(den))?))
-}
-
 /// SplitMix64, for the points' free values.
 fn mix(seed: u64) -> u64 {
     let mut z = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -119,6 +113,10 @@ struct Point<'a> {
     atoms: &'a Atoms,
     seed: u64,
     values: HashMap<AtomId, Result<u64, Miss>>,
+    /// The atoms' reciprocals met so far (each an exponentiation in the field).
+    inverses: HashMap<AtomId, Option<u64>>,
+    /// The coefficients' denominators' reciprocals met so far (`½` in most terms).
+    denominators: HashMap<i128, Option<u64>>,
     angles: HashMap<Polynomial, Result<(u64, u64), Miss>>,
     /// Whether a square root was taken (its sign is a choice the zero must not depend on).
     rooted: bool,
@@ -191,13 +189,28 @@ impl Point<'_> {
         value
     }
 
+    /// A rational in the field (`None` for an overflowed one or a denominator divisible by q),
+    /// the denominators' reciprocals kept.
+    fn coefficient(&mut self, r: Rational) -> Option<u64> {
+        let (num, den) = r.parts()?;
+        if den == 1 {
+            return Some(integer(num));
+        }
+        let inverse_den = *self.denominators.entry(den).or_insert_with(|| inverse(integer(den)));
+        Some(mul(integer(num), inverse_den?))
+    }
+
     fn polynomial(&mut self, p: &Polynomial) -> Result<u64, Miss> {
         let mut sum = 0;
         for (monomial, coefficient) in p.terms() {
-            let mut term = rational(coefficient).ok_or(Miss::Unknown)?;
+            let mut term = self.coefficient(coefficient).ok_or(Miss::Unknown)?;
             for &(atom, exponent) in monomial {
                 let base = self.atom(atom)?;
-                let base = if exponent < 0 { inverse(base).ok_or(Miss::Unknown)? } else { base };
+                let base = if exponent < 0 {
+                    *self.inverses.entry(atom).or_insert_with(|| inverse(base)).as_ref().ok_or(Miss::Unknown)?
+                } else {
+                    base
+                };
                 term = mul(term, power(base, exponent.unsigned_abs() as u64));
             }
             sum = add(sum, term);
@@ -215,6 +228,8 @@ fn evaluations<'a>(p: &'a Polynomial, atoms: &'a Atoms) -> impl Iterator<Item = 
             atoms,
             seed: mix(0x5EED_0000 + attempt),
             values: HashMap::new(),
+            inverses: HashMap::new(),
+            denominators: HashMap::new(),
             angles: HashMap::new(),
             rooted: false,
         };
@@ -312,11 +327,12 @@ pub fn simpler_equal(p: &Polynomial, atoms: &Atoms, known: &[Polynomial], as_lon
         .collect();
     let inverses: Vec<Option<Vec<u64>>> =
         atom_values.iter().map(|v| v.as_ref().map(|v| v.iter().map(|&x| inverse(x).unwrap_or(0)).collect())).collect();
-    // The constant c with target = c · candidate at every point, if there is one.
-    let ratio = |target: &[u64], candidate: &[u64]| -> Option<u64> {
+    // The constant c with target = c · candidate at every point, if there is one, from the
+    // candidate's reciprocals (kept: an inverse is an exponentiation).
+    let ratio = |target: &[u64], inverse_candidate: &[u64]| -> Option<u64> {
         let mut common = None;
-        for (&t, &c) in target.iter().zip(candidate) {
-            let r = mul(t, inverse(c)?);
+        for (&t, &i) in target.iter().zip(inverse_candidate) {
+            let r = mul(t, i);
             if common.is_some_and(|x| x != r) {
                 return None;
             }
@@ -346,8 +362,8 @@ pub fn simpler_equal(p: &Polynomial, atoms: &Atoms, known: &[Polynomial], as_lon
         let (Some(x), Some(inverse_x)) = (&atom_values[a as usize], &inverses[a as usize]) else {
             continue;
         };
-        let square: Vec<u64> = x.iter().map(|&x| mul(x, x)).collect();
-        for (form, candidate) in [(x, (a, 1)), (&square, (a, 2)), (inverse_x, (a, -1))] {
+        let inverse_square: Vec<u64> = inverse_x.iter().map(|&i| mul(i, i)).collect();
+        for (form, candidate) in [(inverse_x, (a, 1)), (&inverse_square, (a, 2)), (x, (a, -1))] {
             if let Some(found) = ratio(&values, form).and_then(|r| try_candidate(monomial(vec![candidate]), r)) {
                 return Some(found);
             }
@@ -373,10 +389,12 @@ pub fn simpler_equal(p: &Polynomial, atoms: &Atoms, known: &[Polynomial], as_lon
             continue;
         };
         for &b in partners.iter().filter(|&&b| b > a) {
-            let Some(y) = &atom_values[b as usize] else {
+            let Some(inverse_y) = &inverses[b as usize] else {
                 continue;
             };
-            if let Some(found) = ratio(&quotient, y).and_then(|r| try_candidate(monomial(vec![(a, 1), (b, 1)]), r)) {
+            if let Some(found) =
+                ratio(&quotient, inverse_y).and_then(|r| try_candidate(monomial(vec![(a, 1), (b, 1)]), r))
+            {
                 return Some(found);
             }
         }
@@ -387,16 +405,16 @@ pub fn simpler_equal(p: &Polynomial, atoms: &Atoms, known: &[Polynomial], as_lon
         let Some(evaluated) = evaluated else {
             continue;
         };
-        if let Some(found) = ratio(&values, &evaluated).and_then(|r| try_candidate(n.clone(), r)) {
+        let inverse_evaluated: Vec<u64> = evaluated.iter().map(|&e| inverse(e).unwrap_or(0)).collect();
+        if let Some(found) = ratio(&values, &inverse_evaluated).and_then(|r| try_candidate(n.clone(), r)) {
             return Some(found);
         }
-        let quotient: Vec<u64> =
-            values.iter().zip(&evaluated).map(|(&v, &e)| mul(v, inverse(e).unwrap_or(0))).collect();
+        let quotient: Vec<u64> = values.iter().zip(&inverse_evaluated).map(|(&v, &i)| mul(v, i)).collect();
         for a in 0..count {
-            let Some(x) = &atom_values[a as usize] else {
+            let Some(inverse_x) = &inverses[a as usize] else {
                 continue;
             };
-            if let Some(r) = ratio(&quotient, x) {
+            if let Some(r) = ratio(&quotient, inverse_x) {
                 if let Some(found) = try_candidate(n.mul(&monomial(vec![(a, 1)]), atoms), r) {
                     return Some(found);
                 }
@@ -434,7 +452,6 @@ mod tests {
         for a in [1, 2, 3, 12345, PRIME - 2] {
             assert_eq!(mul(a, inverse(a).unwrap()), 1);
         }
-        assert_eq!(rational(Rational::new(1, 2)).map(|h| mul(h, 2)), Some(1));
         assert_eq!(integer(-1), PRIME - 1);
     }
 }
