@@ -93,6 +93,8 @@ struct Expander<'a> {
     /// norms ([`Expander::shorter_equal`]) — and whether one changed anything.
     refinements: bool,
     refined: bool,
+    /// With the refinements: a named sum's whole rational content comes out of the name.
+    content: bool,
     /// The squared norms (`scalar(v · reverse(v))`) of the values bound so far, short ones
     /// only, each as simple as value numbering made it: what a later norm may equal.
     norms: Vec<Polynomial>,
@@ -138,11 +140,24 @@ fn uses_after(name: &str, statements: &[Let], tail: &[Expr]) -> usize {
     count + tail.iter().map(|t| reads(t, name)).sum::<usize>()
 }
 
+/// Which of the naming refinements that do not always pay an expansion uses.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Refinements {
+    /// None: the plain expansion.
+    Off,
+    /// Norm numbering, a sum's multiples named through its name, products as one number.
+    On,
+    /// Those, and a named sum's rational content taken out of the name.
+    WithContent,
+}
+
 /// Evaluates a parsed block; with `refinements`, a sum's multiple by inputs is named as the
-/// multiple of the sum's name (see [`Expander::cut`]) and values are numbered against the
-/// norms of earlier ones ([`Expander::shorter_equal`]). Also says whether a refinement changed
+/// multiple of the sum's name (see [`Expander::cut`]), values are numbered against the
+/// norms of earlier ones ([`Expander::shorter_equal`]), products of calls are named, and a
+/// product divides once (and with [`Refinements::WithContent`], names lose their rational
+/// content). Also says whether a refinement changed
 /// anything: they usually make the code cheaper, not always, so the pipeline compares.
-pub fn expand(block: &Block, refinements: bool) -> Result<(Expansion, bool), syn::Error> {
+pub fn expand(block: &Block, refinements: Refinements) -> Result<(Expansion, bool), syn::Error> {
     let mut expander = Expander {
         atoms: Atoms::default(),
         inputs: Vec::new(),
@@ -153,7 +168,8 @@ pub fn expand(block: &Block, refinements: bool) -> Result<(Expansion, bool), syn
         helpers: HashMap::new(),
         calls: Vec::new(),
         failed_helpers: Vec::new(),
-        refinements,
+        refinements: refinements != Refinements::Off,
+        content: refinements == Refinements::WithContent,
         refined: false,
         norms: Vec::new(),
         known_sums: Vec::new(),
@@ -712,7 +728,10 @@ impl<'a> Expander<'a> {
 
     /// The `(t, c)` of [`Self::cut`]; `None` for the zero polynomial.
     fn scaled_temporary(&mut self, p: &Polynomial) -> Option<(AtomId, Rational)> {
-        let (_, scale) = p.terms().next()?;
+        let (_, first) = p.terms().next()?;
+        // With `content`, the whole rational content comes out (`½a − b` is ½ · (a − 2b)), so
+        // constants around the name meet: (1 + ½t)/2 is ½ + ¼t.
+        let scale = if self.content { p.content().unwrap_or(first) } else { first };
         let inverse = scale.recip()?;
         Some((self.atoms.intern(Atom::Cut(p.scale(inverse))), scale))
     }

@@ -19,8 +19,8 @@
 //! algebra (`identity::simpler_equal`, against earlier values' norms too) and learns a named
 //! null vector's fact; `optimise` builds and factors the graph of what remains. Where the
 //! refinements that do not always pay changed anything (norm numbering, a sum's multiples
-//! named through its name), the block is expanded again without them and the cheaper graph
-//! kept.
+//! named through its name, products as one number), the block is expanded again without
+//! them, and with names' rational content taken out, and the cheapest graph kept.
 //!
 //! Before the stages, `modules` hands a block that says `use name;` to the `cga_module!`'s
 //! macro, which pastes its helpers in and hands it back. Beside the stages: `errors` (every
@@ -46,40 +46,43 @@ mod parse;
 mod polynomial;
 mod types;
 
+use expand::Refinements;
 use proc_macro2::TokenStream;
 use quote::quote;
 
 /// Runs the pipeline; any input becomes code or `compile_error!`, never a panic.
 fn pipeline(input: TokenStream) -> Result<emit::Emitted, syn::Error> {
     let block = parse::parse_block(input)?;
-    let (expansion, refined) = expand::expand(&block, true)?;
+    let (expansion, refined) = expand::expand(&block, Refinements::On)?;
     let graph = optimise::optimise(&expansion);
-    // The refinements (a sum's multiples named as multiples of its name, values numbered
-    // against earlier norms) usually pay, not always: where one changed anything, the block
-    // is expanded without them too, and the cheaper code kept.
-    let (expansion, graph) = if refined {
-        let (mut plain, _) = expand::expand(&block, false)?;
-        let plain_graph = optimise::optimise(&plain);
-        let (with, without) = (graph.operations.cost(), plain_graph.operations.cost());
-        if without < with {
-            plain.choices.push(format!(
-                "the refinements (norm numbering, names' multiples, products as one number) tried and dropped: \
-                 {without} operations without them against {with} with"
-            ));
-            (plain, plain_graph)
-        } else if with == without {
-            (expansion, graph)
-        } else {
-            let mut expansion = expansion;
-            expansion.choices.push(format!(
-                "the refinements (norm numbering, names' multiples, products as one number) kept: {with} \
-                 operations (a division or call as four) against {without} without them"
-            ));
-            (expansion, graph)
-        }
-    } else {
-        (expansion, graph)
-    };
+    // The refinements (values numbered against earlier norms, a sum's multiples named through
+    // its name, products as one number; a named sum's rational content out of the name)
+    // usually pay, not always: where one changed anything, the block is also expanded
+    // without them and with the content out, and the cheapest code kept.
+    if !refined {
+        return Ok(emit::emit(&expansion, graph));
+    }
+    let mut candidates = vec![(Refinements::On, expansion, graph)];
+    for variant in [Refinements::Off, Refinements::WithContent] {
+        let (expansion, _) = expand::expand(&block, variant)?;
+        let graph = optimise::optimise(&expansion);
+        candidates.push((variant, expansion, graph));
+    }
+    let costs: Vec<usize> = candidates.iter().map(|(_, _, graph)| graph.operations.cost()).collect();
+    // The first of the cheapest (a tie keeps the refinements without the content).
+    let best = (0..candidates.len()).min_by_key(|&i| (costs[i], i)).unwrap_or(0);
+    let (variant, mut expansion, graph) = candidates.swap_remove(best);
+    if costs.iter().any(|&c| c != costs[0]) {
+        let name = match variant {
+            Refinements::Off => "no refinements",
+            Refinements::On => "the refinements (norm numbering, names' multiples, products as one number)",
+            Refinements::WithContent => "the refinements, and names without their rational content,",
+        };
+        expansion.choices.push(format!(
+            "{name} kept: {} operations (a division or call as four), against {} with the refinements, {} without, {} with the content out",
+            costs[best], costs[0], costs[1], costs[2]
+        ));
+    }
     Ok(emit::emit(&expansion, graph))
 }
 

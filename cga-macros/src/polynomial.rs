@@ -410,6 +410,21 @@ impl Polynomial {
         None
     }
 
+    /// The rational every coefficient is an integer multiple of, as large as possible (the
+    /// gcd of the numerators over the lcm of the denominators), with the first term's sign:
+    /// `½a − b` has content ½. `None` for 0 or an overflow.
+    pub fn content(&self) -> Option<Rational> {
+        let (mut numerators, mut denominators) = (0i128, 1i128);
+        for (_, c) in self.terms() {
+            let (num, den) = c.parts()?;
+            numerators = gcd(numerators, num.abs());
+            denominators = denominators.checked_mul(den / gcd(denominators, den))?;
+        }
+        let (_, first) = self.terms().next()?;
+        let content = Rational::new(numerators, denominators);
+        Some(if first.is_negative() { content.neg() } else { content })
+    }
+
     /// `(m, q)` with `self = m · q`, `m` the monomial every term shares (each atom to the
     /// power all its terms have it to, reciprocals included) and `q` the rest.
     pub fn split_common_monomial(&self) -> (Monomial, Polynomial) {

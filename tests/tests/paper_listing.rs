@@ -81,13 +81,14 @@ fn the_listing_agrees_with_the_dense_reference() {
 /// the roots, 107 / 42 before a sum's multiples by inputs were named as multiples of its
 /// name, 105 / 7 div before `x / |x|` became a sign, 102 / 40 before values were numbered
 /// against earlier norms, 94 / 6 div before a product of calls was named and a product
-/// divided once): a bound that may only go down (issue 10's target is Maple's 82 mul / 42 add /
-/// 5 div / 7 sqrt, the goal the hand-tuned block's 65 / 27 / 4 / 4).
+/// divided once, 93 before names lost their rational content): a bound that may only go
+/// down (issue 10's target is Maple's 82 mul / 42 add / 5 div / 7 sqrt, the goal the
+/// hand-tuned block's 65 / 27 / 4 / 4).
 #[test]
 fn the_listing_costs_no_more_than_today() {
     let ops = PAPER_LISTING.operations;
     println!("{ops}");
-    assert!(ops.multiplications <= 93 && ops.additions <= 36, "{ops}");
+    assert!(ops.multiplications <= 92 && ops.additions <= 36, "{ops}");
     assert!(ops.divisions <= 5 && ops.square_roots <= 8, "{ops}");
 }
 
@@ -135,7 +136,7 @@ fn the_expansion_is_as_accurate_as_step_by_step_evaluation_in_f32() {
 }
 
 /// Issue 10's transparency: the expansion reports what the optimiser chose, the norm
-/// numbering (the turned swivel plane's norm is the plane's) and the best of two among them.
+/// numbering (the turned swivel plane's norm is the plane's) and the best of three among them.
 #[test]
 fn the_listing_reports_what_the_optimiser_chose() {
     let choices = PAPER_LISTING.choices;
@@ -145,8 +146,7 @@ fn the_listing_reports_what_the_optimiser_chose() {
         "{choices}"
     );
     assert!(choices.contains("`norm_einf_pp`: the scalar coefficient(s) found equal to a shorter form"), "{choices}");
-    assert!(
-        choices.contains("the refinements (norm numbering, names' multiples, products as one number) kept"),
-        "{choices}"
-    );
+    // Which variant of the best of three is kept, with the three costs.
+    let kept = choices.lines().find(|line| line.contains("kept:")).unwrap_or_default();
+    assert!(kept.starts_with("the refinements") && kept.contains("216 without"), "{choices}");
 }
