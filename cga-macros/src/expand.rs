@@ -88,13 +88,12 @@ struct Expander<'a> {
     calls: Vec<String>,
     /// Helpers whose body had errors: reported at the first call, silent after.
     failed_helpers: Vec<String>,
-    /// Whether the refinements are on — a sum's multiple by inputs named as that multiple of
-    /// the sum's name ([`Expander::multiple_of_a_name`]), values numbered against earlier
-    /// norms ([`Expander::shorter_equal`]) — and whether one changed anything.
-    refinements: bool,
+    /// Which refinements are on — a sum's multiple by inputs named as that multiple of the
+    /// sum's name ([`Expander::multiple_of_a_name`]), values numbered against earlier norms
+    /// ([`Expander::shorter_equal`]), …, and with [`Refinements::WithContent`] names without
+    /// their rational content — and whether one changed anything.
+    refinements: Refinements,
     refined: bool,
-    /// With the refinements: a named sum's whole rational content comes out of the name.
-    content: bool,
     /// The squared norms (`scalar(v · reverse(v))`) of the values bound so far, short ones
     /// only, each as simple as value numbering made it: what a later norm may equal.
     norms: Vec<Polynomial>,
@@ -168,8 +167,7 @@ pub fn expand(block: &Block, refinements: Refinements) -> Result<(Expansion, boo
         helpers: HashMap::new(),
         calls: Vec::new(),
         failed_helpers: Vec::new(),
-        refinements: refinements != Refinements::Off,
-        content: refinements == Refinements::WithContent,
+        refinements,
         refined: false,
         norms: Vec::new(),
         known_sums: Vec::new(),
@@ -195,6 +193,11 @@ pub fn expand(block: &Block, refinements: Refinements) -> Result<(Expansion, boo
 }
 
 impl<'a> Expander<'a> {
+    /// Whether any refinement is on.
+    fn refining(&self) -> bool {
+        self.refinements != Refinements::Off
+    }
+
     /// Binds a block's (or a helper body's) `let`s in order; `scope` prefixes the names in
     /// the reported choices (`helper::name`).
     fn statements(&mut self, statements: &[Let], tail: &[Expr], scope: &str) {
@@ -515,8 +518,7 @@ impl<'a> Expander<'a> {
         // The coefficients that are no inputs' multiple of a sum first, so that the multiples
         // find their sum named (a point pair's `e1inf` is `L2²` times its `e01`). A change of
         // order changes the code, so it counts as using the rule (the pipeline compares).
-        let multiple: Vec<bool> =
-            null.values().map(|p| self.refinements && self.inputs_multiple(p).is_some()).collect();
+        let multiple: Vec<bool> = null.values().map(|p| self.refining() && self.inputs_multiple(p).is_some()).collect();
         self.refined |= multiple.iter().zip(&chosen).any(|(&m, &c)| m && c);
         let mut cut: Vec<_> = null.into_iter().zip(chosen).collect();
         for deferred in [false, true] {
@@ -536,7 +538,7 @@ impl<'a> Expander<'a> {
     /// e21 coefficient in three products of the shoulder's rotor, one multiplication each
     /// instead of two).
     fn products_named(&mut self, value: Multivector) -> Multivector {
-        if !self.refinements {
+        if !self.refining() {
             return value;
         }
         let null = blade::to_null_basis(&value);
@@ -644,12 +646,11 @@ impl<'a> Expander<'a> {
     /// Keeps a bound value's squared norm, as short as value numbering makes it, for later
     /// norms to be compared with.
     fn learn_norm(&mut self, value: &Multivector) {
-        if !self.refinements {
+        if !self.refining() {
             return;
         }
         let norm = value.product(&value.reverse(), Product::Scalar, &self.atoms).coefficient(0);
-        let norm = self.with_known_sums(norm);
-        let norm = self.shorter_equal(&norm, true).unwrap_or(norm);
+        let norm = self.simplest_value(norm);
         if !norm.is_zero() && norm.len() <= NORM_TERMS && !self.norms.contains(&norm) {
             self.norms.push(norm);
         }
@@ -662,13 +663,20 @@ impl<'a> Expander<'a> {
     /// also remembered, so that its multiples inside later polynomials are replaced too
     /// ([`Self::with_known_sums`]).
     fn shorter_equal(&mut self, p: &Polynomial, as_long: bool) -> Option<Polynomial> {
-        let norms: &[Polynomial] = if self.refinements { &self.norms } else { &[] };
-        let shorter = identity::simpler_equal(p, &self.atoms, norms, as_long)?;
-        if self.refinements && p.len() >= 2 && !self.known_sums.iter().any(|(pattern, _)| pattern == p) {
+        // (Without the refinements no norm is kept, so this is plain value numbering.)
+        let shorter = identity::simpler_equal(p, &self.atoms, &self.norms, as_long)?;
+        if self.refining() && p.len() >= 2 && !self.known_sums.iter().any(|(pattern, _)| pattern == p) {
             self.known_sums.push((p.clone(), shorter.clone()));
             self.refined = true;
         }
         Some(shorter)
+    }
+
+    /// A polynomial whose value is all that is used (a norm, a radicand: no later value is
+    /// written in its names) as simple as the known sums and value numbering make it.
+    fn simplest_value(&mut self, p: Polynomial) -> Polynomial {
+        let p = self.with_known_sums(p);
+        self.shorter_equal(&p, true).unwrap_or(p)
     }
 
     /// `p` with every multiple of a sum known to equal a shorter polynomial replaced by that
@@ -706,7 +714,7 @@ impl<'a> Expander<'a> {
     /// positive powers (not of a sine, a root or a reciprocal, whose facts would follow the
     /// name into every product).
     fn multiple_of_a_name(&self, p: &Polynomial) -> Option<Polynomial> {
-        if !self.refinements {
+        if !self.refining() {
             return None;
         }
         let (common, rest) = self.inputs_multiple(p)?;
@@ -729,9 +737,9 @@ impl<'a> Expander<'a> {
     /// The `(t, c)` of [`Self::cut`]; `None` for the zero polynomial.
     fn scaled_temporary(&mut self, p: &Polynomial) -> Option<(AtomId, Rational)> {
         let (_, first) = p.terms().next()?;
-        // With `content`, the whole rational content comes out (`½a − b` is ½ · (a − 2b)), so
+        // With the content refinement, the whole rational content comes out (`½a − b` is ½ · (a − 2b)), so
         // constants around the name meet: (1 + ½t)/2 is ½ + ¼t.
-        let scale = if self.content { p.content().unwrap_or(first) } else { first };
+        let scale = if self.refinements == Refinements::WithContent { p.content().unwrap_or(first) } else { first };
         let inverse = scale.recip()?;
         Some((self.atoms.intern(Atom::Cut(p.scale(inverse))), scale))
     }
@@ -862,7 +870,7 @@ impl<'a> Expander<'a> {
         }
         // With the refinements, a product of several values divides as one name: one division
         // (`1/(L1·L2)`), not one per factor.
-        let product = self.refinements
+        let product = self.refining()
             && divisor.as_single_term().is_some_and(|(m, _)| m.len() >= 2 && m.iter().all(|&(_, e)| e > 0));
         self.refined |= product;
         let inverse = match divisor.single_term_recip().filter(|_| !product) {
@@ -1474,9 +1482,8 @@ impl<'a> Expander<'a> {
             }
         }
         // A radicand equal to a shorter polynomial (an earlier norm) is that one.
-        let s = if self.refinements {
-            let numbered = self.with_known_sums(s.clone());
-            let numbered = self.shorter_equal(&numbered, true).unwrap_or(numbered);
+        let s = if self.refining() {
+            let numbered = self.simplest_value(s.clone());
             if numbered != s {
                 self.choices.push(format!(
                     "`{}`: a square root's radicand found equal to a shorter form through earlier norms (value numbering)",

@@ -200,17 +200,22 @@ impl Point<'_> {
         Some(mul(integer(num), inverse_den?))
     }
 
+    /// `1 / atom` (kept: an inverse is an exponentiation in the field); a zero atom has none.
+    fn reciprocal(&mut self, atom: AtomId) -> Result<u64, Miss> {
+        if let Some(&value) = self.inverses.get(&atom) {
+            return value.ok_or(Miss::Unknown);
+        }
+        let value = inverse(self.atom(atom)?);
+        self.inverses.insert(atom, value);
+        value.ok_or(Miss::Unknown)
+    }
+
     fn polynomial(&mut self, p: &Polynomial) -> Result<u64, Miss> {
         let mut sum = 0;
         for (monomial, coefficient) in p.terms() {
             let mut term = self.coefficient(coefficient).ok_or(Miss::Unknown)?;
             for &(atom, exponent) in monomial {
-                let base = self.atom(atom)?;
-                let base = if exponent < 0 {
-                    *self.inverses.entry(atom).or_insert_with(|| inverse(base)).as_ref().ok_or(Miss::Unknown)?
-                } else {
-                    base
-                };
+                let base = if exponent < 0 { self.reciprocal(atom)? } else { self.atom(atom)? };
                 term = mul(term, power(base, exponent.unsigned_abs() as u64));
             }
             sum = add(sum, term);
@@ -325,8 +330,12 @@ pub fn simpler_equal(p: &Polynomial, atoms: &Atoms, known: &[Polynomial], as_lon
     let atom_values: Vec<Option<Vec<u64>>> = (0..count)
         .map(|a| points.iter_mut().map(|(point, _)| point.atom(a).ok().filter(|&x| x != 0)).collect())
         .collect();
-    let inverses: Vec<Option<Vec<u64>>> =
-        atom_values.iter().map(|v| v.as_ref().map(|v| v.iter().map(|&x| inverse(x).unwrap_or(0)).collect())).collect();
+    let inverses: Vec<Option<Vec<u64>>> = (0..count)
+        .map(|a| {
+            atom_values[a as usize].as_ref()?;
+            points.iter_mut().map(|(point, _)| point.reciprocal(a).ok()).collect()
+        })
+        .collect();
     // The constant c with target = c · candidate at every point, if there is one, from the
     // candidate's reciprocals (kept: an inverse is an exponentiation).
     let ratio = |target: &[u64], inverse_candidate: &[u64]| -> Option<u64> {

@@ -619,10 +619,9 @@ pub struct Atoms {
     index: HashMap<Atom, AtomId>,
     /// `atom² = square[atom]`, where known.
     square: Vec<Option<Polynomial>>,
-    /// `a · b = value` for two different atoms (`sin(x/2) cos(x/2) = sin(x)/2`).
-    products: Vec<(AtomId, AtomId, Polynomial)>,
-    /// `a / b = value` (`x / |c·x| = signum(c·x) / c`).
-    quotients: Vec<(AtomId, AtomId, Polynomial)>,
+    /// `a · bᵏ = value` for two different atoms and `k` ±1: products (`sin(x/2) cos(x/2) =
+    /// sin(x)/2`) and quotients (`x / |c·x| = signum(c·x) / c`).
+    pairs: Vec<(AtomId, AtomId, i32, Polynomial)>,
 }
 
 impl Atoms {
@@ -693,10 +692,10 @@ impl Atoms {
         self.index.insert(atom, id);
         self.square.push(square);
         if let Some((other, value)) = product {
-            self.products.push((other, id, value));
+            self.pairs.push((other, id, 1, value));
         }
         if let Some((numerator, value)) = quotient {
-            self.quotients.push((numerator, id, value));
+            self.pairs.push((numerator, id, -1, value));
         }
         id
     }
@@ -761,26 +760,15 @@ impl Atoms {
             let rest = self.reduce(rest, coefficient);
             return rest.mul(&factor, self);
         }
-        for (a, b, value) in &self.products {
-            let position = |atom: AtomId| monomial.iter().position(|&(x, e)| x == atom && e >= 1);
-            let (Some(i), Some(j)) = (position(*a), position(*b)) else {
+        for (a, b, k, value) in &self.pairs {
+            let first = monomial.iter().position(|&(x, e)| x == *a && e >= 1);
+            let second = monomial.iter().position(|&(x, e)| x == *b && e * k >= 1);
+            let (Some(i), Some(j)) = (first, second) else {
                 continue;
             };
             let mut rest = monomial.clone();
             rest[i].1 -= 1;
-            rest[j].1 -= 1;
-            rest.retain(|&(_, e)| e != 0);
-            return self.reduce(rest, coefficient).mul(value, self);
-        }
-        for (a, b, value) in &self.quotients {
-            let numerator = monomial.iter().position(|&(x, e)| x == *a && e >= 1);
-            let denominator = monomial.iter().position(|&(x, e)| x == *b && e <= -1);
-            let (Some(i), Some(j)) = (numerator, denominator) else {
-                continue;
-            };
-            let mut rest = monomial.clone();
-            rest[i].1 -= 1;
-            rest[j].1 += 1;
+            rest[j].1 -= k;
             rest.retain(|&(_, e)| e != 0);
             return self.reduce(rest, coefficient).mul(value, self);
         }

@@ -174,12 +174,11 @@ macro_rules! two_bone {
                 let direction = if target_distance > tiny {
                     to_target / target_distance
                 } else {
-                    [e - s, upper].into_iter().find(|v| v.length() > tiny).unwrap_or($Vec3::Z).normalize()
-                };
-                if target_distance <= tiny {
+                    let direction = [e - s, upper].into_iter().find(|v| v.length() > tiny).unwrap_or($Vec3::Z).normalize();
                     target_distance = (l1 - l2).abs().max(tiny);
                     to_target = direction * target_distance;
-                }
+                    direction
+                };
                 // The elbow's side: towards the pole, else the current elbow's side, else the
                 // side the hinge bends to (each where it is off the target line).
                 let off_line = |v: &$Vec3| v.cross(direction).length_squared() > PARALLEL * PARALLEL * v.length_squared();
@@ -314,8 +313,7 @@ macro_rules! two_bone {
                 }
                 // The start joint's rotation is read from its matrix: it must be invertible
                 // (the 3×3 part's determinant, a triple product).
-                let (x, y, z) = (self.start.x_axis.truncate(), self.start.y_axis.truncate(), self.start.z_axis.truncate());
-                let determinant = x.dot(y.cross(z));
+                let determinant = linear_determinant(&self.start);
                 if determinant == 0.0 || !determinant.is_finite() {
                     return Err(IkError::DegenerateBone);
                 }
@@ -350,9 +348,14 @@ macro_rules! two_bone {
             }
         }
 
+        /// The determinant of a joint matrix's 3×3 part (a triple product of its columns).
+        fn linear_determinant(m: &$Mat4) -> $t {
+            m.x_axis.truncate().dot(m.y_axis.truncate().cross(m.z_axis.truncate()))
+        }
+
         /// Whether a joint matrix mirrors (its 3×3 part's determinant is negative).
         fn is_mirroring(m: &$Mat4) -> bool {
-            m.x_axis.truncate().dot(m.y_axis.truncate().cross(m.z_axis.truncate())) < 0.0
+            linear_determinant(m) < 0.0
         }
 
         /// The same rotation with `w ≥ 0`, unit.
