@@ -110,7 +110,8 @@ fn no_timing_loop_outside_the_timing_module() {
     }
 }
 
-/// The two-bone rows write every correction, and each is `TwoBoneIk::solve`'s for its job —
+/// The two-bone rows write every correction, and each is `TwoBoneIk::solve`'s for its job (to
+/// rounding) —
 /// which puts the chain's end on the target (`ik/tests/two_bone.rs`).
 #[test]
 fn the_two_bone_rows_write_every_correction_like_solve() {
@@ -127,8 +128,16 @@ fn the_two_bone_rows_write_every_correction_like_solve() {
             let empty = ik::TwoBoneCorrection { start: glam::Quat::NAN, mid: glam::Quat::NAN, reached: false };
             let mut out = vec![empty; self.jobs.len()];
             solve_all(&self.jobs, &vec![(); self.jobs.len()], &mut out);
+            // `solve_many`'s lanes agree with `solve` to rounding (ik/tests/two_bone.rs).
+            let angle = |a: glam::Quat, b: glam::Quat| {
+                let relative = a.conjugate() * b;
+                2.0 * relative.xyz().length().atan2(relative.w.abs())
+            };
             for (job, correction) in self.jobs.iter().zip(&out) {
-                assert_eq!(*correction, job.solve().unwrap(), "{name}");
+                let single = job.solve().unwrap();
+                assert_eq!(correction.reached, single.reached, "{name}");
+                assert!(angle(correction.start, single.start) <= 2e-5, "{name}: {correction:?} vs {single:?}");
+                assert!(angle(correction.mid, single.mid) <= 2e-5, "{name}: {correction:?} vs {single:?}");
             }
             self.seen.push(name);
         }

@@ -498,6 +498,7 @@ macro_rules! arm_solver {
             type Pose = $Pose;
             const ZERO_WRIST: $t = ZERO_WRIST;
             const AXIS: $t = AXIS;
+            const MIN_RATIO: $t = $Arm::MIN_RATIO;
             const SIN_COS_LIMIT: $t = $sin_cos_limit;
             #[inline(always)]
             fn certainly_valid(&self, pw: $Vec3, swivel: $t) -> bool {

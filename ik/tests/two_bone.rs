@@ -299,6 +299,85 @@ fn invalid_jobs_are_typed_errors() {
     assert_eq!((none.start, none.mid, none.reached), (Quat::IDENTITY, Quat::IDENTITY, false));
 }
 
+/// The angle between two rotations.
+fn rotation_angle(a: Quat, b: Quat) -> f32 {
+    let relative = a.conjugate() * b;
+    2.0 * relative.xyz().length().atan2(relative.w.abs())
+}
+
+/// `solve_many`'s lanes agree with `solve` to rounding: the same rotations to 2e-5 rad (2e-3
+/// where a rotation is as ill-conditioned as the kernel's near a straight or folded arm) and the
+/// same `reached`.
+fn assert_same_correction(single: &TwoBoneCorrection, many: &TwoBoneCorrection) {
+    assert_eq!(single.reached, many.reached, "{single:?} vs {many:?}");
+    for (a, b) in [(single.start, many.start), (single.mid, many.mid)] {
+        assert!(b.is_normalized() && b.w >= 0.0, "{many:?}");
+        assert!(rotation_angle(a, b) <= 2e-5, "{single:?} vs {many:?}: {}", rotation_angle(a, b));
+    }
+}
+
+/// A chain the lanes solve and one they leave to `solve`: a job of every kind, by its number.
+fn job_of_kind(chain: &Chain, target: Vec3, pole: Vec3, kind: u8) -> TwoBoneIk {
+    let job = chain.job(target, pole);
+    let (min, max) = chain.reach();
+    let direction = (target - chain.start_position).normalize();
+    match kind {
+        // Twisted, softened, out of reach, folded: on the lanes.
+        0 => TwoBoneIk { twist: 2.5 * (target.x - target.y).sin(), ..job },
+        1 => TwoBoneIk { soften: 0.7, ..job },
+        2 => TwoBoneIk { target: chain.start_position + direction * (2.0 * max), ..job },
+        3 => TwoBoneIk { target: chain.start_position + direction * (0.5 * min), ..job },
+        // Left to `solve`: a blend, a pole along the target line, a target at the start.
+        4 => TwoBoneIk { weight: 0.5, ..job },
+        5 => TwoBoneIk { pole: direction, ..job },
+        6 => TwoBoneIk { target: chain.start_position, ..job },
+        _ => job,
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Every chunk size (up to three chunks and a padded one), with jobs of every kind mixed in.
+    #[test]
+    fn solve_many_agrees_with_solve(
+        cases in prop::collection::vec((case(), 0..12u8), 0..40),
+        with_rare_jobs in any::<bool>(),
+    ) {
+        // Without the kinds the lanes leave to `solve`, most chunks are solved on the lanes.
+        let kind = |kind: u8| if with_rare_jobs || !(4..=6).contains(&kind) { kind } else { 7 };
+        let jobs: Vec<TwoBoneIk> =
+            cases.iter().map(|&((chain, target, pole), k)| job_of_kind(&chain, target, pole, kind(k))).collect();
+        let mut out = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];
+        TwoBoneIk::solve_many(&jobs, &mut out).unwrap();
+        for (job, many) in jobs.iter().zip(&out) {
+            assert_same_correction(&job.solve().unwrap(), many);
+        }
+        let doubles: Vec<DTwoBoneIk> = jobs.iter().map(|job| DTwoBoneIk {
+            start: job.start.as_dmat4(),
+            mid: job.mid.as_dmat4(),
+            end: job.end.as_dmat4(),
+            target: job.target.as_dvec3(),
+            pole: job.pole.as_dvec3(),
+            mid_axis: job.mid_axis.as_dvec3(),
+            twist: job.twist as f64,
+            soften: job.soften as f64,
+            weight: job.weight as f64,
+        }).collect();
+        let mut out = vec![ik::DTwoBoneCorrection { start: DQuat::NAN, mid: DQuat::NAN, reached: false }; jobs.len()];
+        DTwoBoneIk::solve_many(&doubles, &mut out).unwrap();
+        for (job, many) in doubles.iter().zip(&out) {
+            let single = job.solve().unwrap();
+            prop_assert_eq!(single.reached, many.reached);
+            for (a, b) in [(single.start, many.start), (single.mid, many.mid)] {
+                let relative = a.conjugate() * b;
+                let angle = 2.0 * relative.xyz().length().atan2(relative.w.abs());
+                prop_assert!(b.is_normalized() && b.w >= 0.0 && angle <= 1e-10, "{:?} vs {:?}: {}", single, many, angle);
+            }
+        }
+    }
+}
+
 #[test]
 fn solve_many_is_solve_per_job_and_reports_the_first_bad_one() {
     let chain = bind_chain();
@@ -307,7 +386,7 @@ fn solve_many_is_solve_per_job_and_reports_the_first_bad_one() {
     let mut out = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];
     TwoBoneIk::solve_many(&jobs, &mut out).unwrap();
     for (job, out) in jobs.iter().zip(&out) {
-        assert_eq!(job.solve().unwrap(), *out);
+        assert_same_correction(&job.solve().unwrap(), out);
     }
     let mut bad = jobs.clone();
     bad[7].target = Vec3::NAN;

@@ -19,6 +19,7 @@ mod avx;
 #[cfg(feature = "rayon")]
 mod parallel;
 mod portable;
+pub(crate) mod two_bone;
 
 /// The most lanes any [`Lanes`] type has (the padded last chunk's buffer size).
 const MAX_LANES: usize = 16;
@@ -53,6 +54,8 @@ pub(crate) trait BatchArm {
     const ZERO_WRIST: Self::Scalar;
     /// How close to the Z axis a direction counts as on it.
     const AXIS: Self::Scalar;
+    /// The shortest bone `Arm::new` accepts, relative to the arm's length.
+    const MIN_RATIO: Self::Scalar;
     /// The largest swivel angle whose sine and cosine the lanes compute (beyond it, the
     /// scalar solver's library call).
     const SIN_COS_LIMIT: Self::Scalar;
@@ -255,6 +258,12 @@ trait Lanes: Scalar {
     fn any_less(self, limit: ScalarOf<Self>) -> bool;
     /// Whether any lane is at most `limit`.
     fn any_at_most(self, limit: ScalarOf<Self>) -> bool;
+    /// Whether every lane is ≥ 0 (a NaN lane is not).
+    fn all_nonnegative(self) -> bool;
+    /// `COUNT` numbers into lanes.
+    fn load(values: &[ScalarOf<Self>]) -> Self;
+    /// The lanes into `COUNT` numbers.
+    fn store(self, values: &mut [ScalarOf<Self>]);
     /// The sine and cosine of every lane (lanes of magnitude at most
     /// [`BatchArm::SIN_COS_LIMIT`]).
     fn sin_cos(self) -> (Self, Self);

@@ -35,6 +35,21 @@ impl Lanes for f32x8 {
     }
 
     #[inline(always)]
+    fn all_nonnegative(self) -> bool {
+        self.simd_ge(f32x8::ZERO).all()
+    }
+
+    #[inline(always)]
+    fn load(values: &[f32]) -> Self {
+        f32x8::from(<[f32; 8]>::try_from(values).expect("a chunk of 8"))
+    }
+
+    #[inline(always)]
+    fn store(self, values: &mut [f32]) {
+        values.copy_from_slice(&self.to_array());
+    }
+
+    #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         f32x8::sin_cos(self)
     }
@@ -95,6 +110,21 @@ impl Lanes for f64x4 {
     #[inline(always)]
     fn any_at_most(self, limit: f64) -> bool {
         self.simd_le(f64x4::splat(limit)).any()
+    }
+
+    #[inline(always)]
+    fn all_nonnegative(self) -> bool {
+        self.simd_ge(f64x4::ZERO).all()
+    }
+
+    #[inline(always)]
+    fn load(values: &[f64]) -> Self {
+        f64x4::from(<[f64; 4]>::try_from(values).expect("a chunk of 4"))
+    }
+
+    #[inline(always)]
+    fn store(self, values: &mut [f64]) {
+        values.copy_from_slice(&self.to_array());
     }
 
     #[inline(always)]

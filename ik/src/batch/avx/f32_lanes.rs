@@ -46,6 +46,21 @@ impl Lanes for F32x16 {
     }
 
     #[inline(always)]
+    fn all_nonnegative(self) -> bool {
+        !self.any::<_CMP_NGE_UQ>(0.0)
+    }
+
+    #[inline(always)]
+    fn load(values: &[f32]) -> Self {
+        F32x16(bytemuck::cast(<[f32; 16]>::try_from(values).expect("a chunk of 16")))
+    }
+
+    #[inline(always)]
+    fn store(self, values: &mut [f32]) {
+        values.copy_from_slice(&bytemuck::cast::<_, [f32; 16]>(self.0));
+    }
+
+    #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         let [(sin_low, cos_low), (sin_high, cos_high)] = [sin_cos(self.0[0]), sin_cos(self.0[1])];
         (F32x16([sin_low, sin_high]), F32x16([cos_low, cos_high]))

@@ -42,6 +42,21 @@ impl Lanes for F64x8 {
     }
 
     #[inline(always)]
+    fn all_nonnegative(self) -> bool {
+        !self.any::<_CMP_NGE_UQ>(0.0)
+    }
+
+    #[inline(always)]
+    fn load(values: &[f64]) -> Self {
+        F64x8(bytemuck::cast(<[f64; 8]>::try_from(values).expect("a chunk of 8")))
+    }
+
+    #[inline(always)]
+    fn store(self, values: &mut [f64]) {
+        values.copy_from_slice(&bytemuck::cast::<_, [f64; 8]>(self.0));
+    }
+
+    #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         let [(sin_low, cos_low), (sin_high, cos_high)] = [sin_cos(self.0[0]), sin_cos(self.0[1])];
         (F64x8([sin_low, sin_high]), F64x8([cos_low, cos_high]))

@@ -18,6 +18,7 @@
 
 use glam::{DVec3, Vec3};
 
+use super::two_bone::BatchJob;
 use super::{BatchError, Checks, Lanes, PoseOf, ScalarOf, Vec3Of};
 use crate::{Arm, ArmPose, DArm, DArmPose};
 
@@ -52,6 +53,43 @@ pub(in crate::batch) fn solve_batch_f64(
     }
     // SAFETY: the CPU has AVX2, checked just above.
     Some(unsafe { solve_batch_avx2::<f64_lanes::F64x8>(arm, targets, swivels, poses, checks) })
+}
+
+/// The f32 two-bone jobs on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
+pub(in crate::batch) fn solve_jobs_f32<J: BatchJob<Scalar = f32>>(
+    jobs: &[J],
+    corrections: &mut [J::Correction],
+) -> Option<Result<(), BatchError>> {
+    if !std::is_x86_feature_detected!("avx2") {
+        return None;
+    }
+    // SAFETY: the CPU has AVX2, checked just above.
+    Some(unsafe { solve_jobs_avx2::<f32_lanes::F32x16, J>(jobs, corrections) })
+}
+
+/// The f64 two-bone jobs on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
+pub(in crate::batch) fn solve_jobs_f64<J: BatchJob<Scalar = f64>>(
+    jobs: &[J],
+    corrections: &mut [J::Correction],
+) -> Option<Result<(), BatchError>> {
+    if !std::is_x86_feature_detected!("avx2") {
+        return None;
+    }
+    // SAFETY: the CPU has AVX2, checked just above.
+    Some(unsafe { solve_jobs_avx2::<f64_lanes::F64x8, J>(jobs, corrections) })
+}
+
+/// The two-bone jobs (their checks too) compiled with AVX2 enabled.
+///
+/// # Safety
+///
+/// The CPU must have AVX2.
+#[target_feature(enable = "avx2")]
+unsafe fn solve_jobs_avx2<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+    jobs: &[J],
+    corrections: &mut [J::Correction],
+) -> Result<(), BatchError> {
+    super::two_bone::solve_jobs::<L, J>(jobs, corrections)
 }
 
 /// The batch (its checks too) compiled with AVX2 enabled, `#[inline(always)]` callees included.

@@ -1,0 +1,518 @@
+//! Many two-bone jobs at a time: [`crate::TwoBoneIk::solve_many`]'s common case on the arm
+//! batch's SIMD lanes, the job's own vector algebra and the `cga!` kernel in one pass.
+//!
+//! A chunk of jobs is read into columns (one lane per job), solved without a branch per job,
+//! and written back. The cases the scalar solve treats apart — a weight below 1, a target at
+//! the start joint or next to the Z axis, a pole along the target line, a skewed hinge, a
+//! near half turn of the mid joint, an arm that would need prescaling — are not handled on
+//! the lanes: a chunk with one of them is solved job by job by `solve` itself. The conditions
+//! that send a chunk there are stricter than the scalar solve's own tests by a margin, so a
+//! lane never takes the common path where `solve` would not.
+
+use cga_core::Scalar;
+
+use super::{BatchError, Lanes, ScalarOf, MAX_LANES};
+use crate::kernel::solve_arm;
+use crate::IkError;
+
+/// How many numbers of a job the lanes read ([`BatchJob::columns`]).
+pub(crate) const COLUMNS: usize = 39;
+
+/// What the lanes need of a two-bone job, the same for `TwoBoneIk` and `DTwoBoneIk`
+/// (implemented beside them, in `two_bone.rs`).
+pub(crate) trait BatchJob: Copy {
+    /// `f32` or `f64`.
+    type Scalar: Copy + Default + Into<f64>;
+    /// The job's correction type.
+    type Correction: Copy;
+    /// The job's numbers in the order the lanes read them: the start joint's 3×3 columns and
+    /// position (12), the mid joint's (12), the end joint's position (3), the target, the
+    /// pole, the mid axis (9), twist, soften, weight.
+    fn columns(&self) -> [Self::Scalar; COLUMNS];
+    /// True when [`Self::validate`] certainly accepts the job (false says nothing).
+    fn certainly_valid(&self) -> bool;
+    /// `solve`'s checks.
+    fn validate(&self) -> Result<(), IkError>;
+    /// `solve` for a job that passed [`Self::validate`].
+    fn solve_validated(&self) -> Result<Self::Correction, IkError>;
+    /// A correction from its quaternions' `(x, y, z, w)`.
+    fn correction(start: [Self::Scalar; 4], mid: [Self::Scalar; 4], reached: bool) -> Self::Correction;
+    /// The job's distance thresholds: below `TINY` of the chain's length a distance is 0, below
+    /// `PARALLEL` of its length a direction's part across the target line is none.
+    const TINY: f64;
+    /// See [`Self::TINY`].
+    const PARALLEL: f64;
+}
+
+/// A 3-vector of lanes.
+#[derive(Clone, Copy)]
+struct V3<T> {
+    x: T,
+    y: T,
+    z: T,
+}
+
+impl<T: Scalar> V3<T> {
+    #[inline(always)]
+    fn at(columns: &[T; COLUMNS], first: usize) -> Self {
+        V3 { x: columns[first], y: columns[first + 1], z: columns[first + 2] }
+    }
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        V3 { x: self.x + o.x, y: self.y + o.y, z: self.z + o.z }
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        V3 { x: self.x - o.x, y: self.y - o.y, z: self.z - o.z }
+    }
+    #[inline(always)]
+    fn scale(self, k: T) -> Self {
+        V3 { x: self.x * k, y: self.y * k, z: self.z * k }
+    }
+    #[inline(always)]
+    fn divide(self, k: T) -> Self {
+        V3 { x: self.x / k, y: self.y / k, z: self.z / k }
+    }
+    #[inline(always)]
+    fn neg(self) -> Self {
+        V3 { x: -self.x, y: -self.y, z: -self.z }
+    }
+    #[inline(always)]
+    fn dot(self, o: Self) -> T {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+    #[inline(always)]
+    fn cross(self, o: Self) -> Self {
+        V3 { x: self.y * o.z - self.z * o.y, y: self.z * o.x - self.x * o.z, z: self.x * o.y - self.y * o.x }
+    }
+    #[inline(always)]
+    fn length(self) -> T {
+        self.dot(self).sqrt()
+    }
+    #[inline(always)]
+    fn select(condition: T, if_nonnegative: Self, otherwise: Self) -> Self {
+        V3 {
+            x: condition.select(if_nonnegative.x, otherwise.x),
+            y: condition.select(if_nonnegative.y, otherwise.y),
+            z: condition.select(if_nonnegative.z, otherwise.z),
+        }
+    }
+}
+
+/// A 3×3 matrix of lanes by its columns.
+#[derive(Clone, Copy)]
+struct M3<T> {
+    x: V3<T>,
+    y: V3<T>,
+    z: V3<T>,
+}
+
+impl<T: Scalar> M3<T> {
+    #[inline(always)]
+    fn at(columns: &[T; COLUMNS], first: usize) -> Self {
+        M3 { x: V3::at(columns, first), y: V3::at(columns, first + 3), z: V3::at(columns, first + 6) }
+    }
+    #[inline(always)]
+    fn transform(self, v: V3<T>) -> V3<T> {
+        self.x.scale(v.x).add(self.y.scale(v.y)).add(self.z.scale(v.z))
+    }
+    #[inline(always)]
+    fn determinant(self) -> T {
+        self.x.dot(self.y.cross(self.z))
+    }
+}
+
+/// A quaternion of lanes, `(x, y, z, w)`.
+#[derive(Clone, Copy)]
+struct Q<T> {
+    v: V3<T>,
+    w: T,
+}
+
+impl<T: Scalar> Q<T> {
+    /// The Hamilton product `self · o`.
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        Q { v: o.v.scale(self.w).add(self.v.scale(o.w)).add(self.v.cross(o.v)), w: self.w * o.w - self.v.dot(o.v) }
+    }
+    #[inline(always)]
+    fn conjugate(self) -> Self {
+        Q { v: self.v.neg(), w: self.w }
+    }
+    /// The rotation whose matrix has the orthonormal columns `m`, up to sign and scale: of
+    /// the four rows of the symmetric matrix `4 q qᵀ` (each a multiple of `q`), the one with
+    /// the largest diagonal entry (Shepperd's choice, here by selects, not branches).
+    #[inline(always)]
+    fn from_columns(m: M3<T>) -> Self {
+        let one = T::from_f64(1.0);
+        // 4w², 4x², 4y², 4z² (less one) and the off-diagonal sums and differences.
+        let (m00, m11, m22) = (m.x.x, m.y.y, m.z.z);
+        let w2 = m00 + m11 + m22;
+        let x2 = m00 - m11 - m22;
+        let y2 = m11 - m00 - m22;
+        let z2 = m22 - m00 - m11;
+        let (wx, wy, wz) = (m.y.z - m.z.y, m.z.x - m.x.z, m.x.y - m.y.x);
+        let (xy, xz, yz) = (m.x.y + m.y.x, m.x.z + m.z.x, m.y.z + m.z.y);
+        let row_w = Q { v: V3 { x: wx, y: wy, z: wz }, w: one + w2 };
+        let row_x = Q { v: V3 { x: one + x2, y: xy, z: xz }, w: wx };
+        let row_y = Q { v: V3 { x: xy, y: one + y2, z: yz }, w: wy };
+        let row_z = Q { v: V3 { x: xz, y: yz, z: one + z2 }, w: wz };
+        let pick = |c: T, a: Q<T>, b: Q<T>| Q { v: V3::select(c, a.v, b.v), w: c.select(a.w, b.w) };
+        let (wx_row, wx_diagonal) = (pick(w2 - x2, row_w, row_x), w2.max(x2));
+        let (yz_row, yz_diagonal) = (pick(y2 - z2, row_y, row_z), y2.max(z2));
+        pick(wx_diagonal - yz_diagonal, wx_row, yz_row)
+    }
+}
+
+/// `v` with every sign flipped where `sign` is negative (`-0` included).
+#[inline(always)]
+fn flip_sign_by<L: Lanes>(v: V3<L>, sign: L) -> V3<L> {
+    V3 { x: v.x.flip_sign_by(sign), y: v.y.flip_sign_by(sign), z: v.z.flip_sign_by(sign) }
+}
+
+/// `q` unit, with `w ≥ 0` (every sign flipped with `w`'s).
+#[inline(always)]
+fn canonical<L: Lanes>(q: Q<L>) -> Q<L> {
+    let inverse = L::from_f64(1.0) / (q.v.dot(q.v) + q.w * q.w).sqrt();
+    Q { v: flip_sign_by(q.v.scale(inverse), q.w), w: (q.w * inverse).flip_sign_by(q.w) }
+}
+
+/// One chunk's jobs solved on the lanes: the corrections' `(x, y, z, w)` columns and the
+/// reached flags (1 or 0), or `None` where a lane needs the scalar solve.
+#[inline(always)]
+fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &[L; COLUMNS]) -> Option<([L; 4], [L; 4], L)> {
+    let constant = |value: f64| L::from_f64(value);
+    let (zero, one) = (constant(0.0), constant(1.0));
+    let max = constant(if core::mem::size_of::<ScalarOf<L>>() == 4 { f32::MAX as f64 } else { f64::MAX });
+    let min_positive =
+        constant(if core::mem::size_of::<ScalarOf<L>>() == 4 { f32::MIN_POSITIVE as f64 } else { f64::MIN_POSITIVE });
+    // Every condition of the common path is a number that must be ≥ 0 in every lane (NaN is not).
+    let mut common = true;
+    let mut require = |value: L| common &= value.all_nonnegative();
+
+    let (start, s, mid, m, e) = (M3::at(c, 0), V3::at(c, 9), M3::at(c, 12), V3::at(c, 21), V3::at(c, 24));
+    let (target, pole, mid_axis) = (V3::at(c, 27), V3::at(c, 30), V3::at(c, 33));
+    let (twist, soften, weight) = (c[36], c[37], c[38]);
+    require(weight - one);
+
+    // The arm: its lengths in units of L1 + L2, as `Arm::new` computes them (unprescaled).
+    let (upper, lower) = (m.sub(s), e.sub(m));
+    let (l1, l2) = (upper.length(), lower.length());
+    let scale = l1 + l2;
+    let inverse_scale = one / scale;
+    require(max - inverse_scale);
+    require(l1.min(l2) - constant(<L::Arm as super::BatchArm>::MIN_RATIO.into()) * scale);
+    let (l1_unit, l2_unit) = (l1 * one * inverse_scale, l2 * one * inverse_scale);
+    let delta = (l1_unit - l2_unit) * (l1_unit + l2_unit);
+
+    // The target, softened.
+    let to_target = target.sub(s);
+    let distance = to_target.length();
+    let soft_reach = scale * soften.max(zero).min(one);
+    let rest = scale - soft_reach;
+    let alpha = (distance - soft_reach) / rest;
+    let ratio = constant(3.0) / (alpha + constant(3.0));
+    let ratio = ratio * ratio;
+    let softened = soft_reach + rest - rest * (ratio * ratio);
+    let soft = to_target.scale(softened / distance);
+    // Softened where distance > soft_reach, rest > 0 and distance > 0.
+    let softening = (soft_reach - distance).select(zero, (-rest).select(zero, (-distance).select(zero, one)));
+    let to_target = V3::select(-softening, to_target, soft);
+    let target_distance = (-softening).select(distance, soft.length());
+    let reached = (soft_reach - distance).select((l1 - l2).abs() - distance, one).select(zero, one);
+
+    // The hinge, the other way round where the mid joint mirrors.
+    let hinge = mid.transform(mid_axis);
+    let inverse_hinge = one / hinge.length();
+    require(max - inverse_hinge);
+    let mid_determinant = mid.determinant();
+    require(mid_determinant.abs() - min_positive);
+    let hinge = hinge.scale(inverse_hinge);
+    let hinge = flip_sign_by(hinge, mid_determinant);
+    // Not skewed: perpendicular to both bones (with a margin).
+    let parallel = constant(J::PARALLEL);
+    require(parallel * constant(0.5) * l1 - hinge.dot(upper).abs());
+    require(parallel * constant(0.5) * l2 - lower.dot(hinge).abs());
+
+    // The direction, and the swivel towards the pole (off the line, off the Z axis).
+    let tiny = constant(J::TINY) * scale;
+    require(target_distance - constant(2.0) * tiny);
+    let direction = to_target.divide(target_distance);
+    require(pole.cross(direction).dot(pole.cross(direction)) - constant(4.0) * parallel * parallel * pole.dot(pole));
+    let axis = constant(2.0 * Into::<f64>::into(<L::Arm as super::BatchArm>::AXIS));
+    require(direction.x.abs().max(direction.y.abs()) - axis);
+    let along = pole.dot(direction);
+    let sin = pole.x * direction.y - pole.y * direction.x;
+    let cos = pole.z - direction.z * along;
+    let length = (sin * sin + cos * cos).sqrt();
+    require(length - min_positive);
+    require(max - length);
+    let (sin, cos) = (sin / length, cos / length);
+    require(constant(<L::Arm as super::BatchArm>::SIN_COS_LIMIT.into()) - twist.abs());
+    let (sin_twist, cos_twist) = twist.sin_cos();
+    let (sin, cos) = (sin * cos_twist + cos * sin_twist, cos * cos_twist - sin * sin_twist);
+
+    // Clamped into the reachable shell along its direction, then the kernel.
+    let (near, far) = ((l1 - l2).abs(), scale);
+    let clamped = V3::select(
+        far - target_distance,
+        V3::select(target_distance - near, to_target, direction.scale(near)),
+        direction.scale(far),
+    );
+    let root = clamped.dot(clamped).sqrt();
+    let n = clamped.scale(one / root);
+    let d = root * inverse_scale;
+    require(d - constant(2.0 * Into::<f64>::into(<L::Arm as super::BatchArm>::ZERO_WRIST)));
+    require(n.x.abs().max(n.y.abs()) - axis);
+    if !common {
+        return None;
+    }
+    let (qs, qe, _) = solve_arm(d, n.x, n.y, n.z, l1_unit, l2_unit, delta, cos, sin);
+    let shoulder = Q { v: V3 { x: qs.e23, y: qs.e31, z: qs.e12 }, w: qs.scalar };
+
+    // The mid correction: from the current opening angle to the solved one.
+    let a = upper.neg();
+    let (cos_current, sin_current) = (a.dot(lower), hinge.dot(a.cross(lower)));
+    let norm = (cos_current * cos_current + sin_current * sin_current).sqrt();
+    let mut common = norm.all_nonnegative() && (norm - min_positive).all_nonnegative();
+    let (cos_current, sin_current) = (cos_current / norm, sin_current / norm);
+    let (x, w) = (qe.e23, qe.scalar);
+    let (cos_solved, sin_solved) = (x * x - w * w, constant(2.0) * w * x);
+    let cos_turn = cos_solved * cos_current + sin_solved * sin_current;
+    let sin_turn = sin_solved * cos_current - cos_solved * sin_current;
+    common &= (one + cos_turn - constant(2e-3)).all_nonnegative();
+    let mid_axis = mid_axis.scale(one / mid_axis.length());
+    let mid_turn = Q { v: mid_axis.scale(sin_turn), w: one + cos_turn };
+
+    // The start correction: the solved shoulder times the current chain's frame, inverted,
+    // then in the start joint's local space (the other way round where it mirrors).
+    let along = upper.divide(l1);
+    let across = hinge.sub(along.scale(hinge.dot(along)));
+    let across = across.scale(one / across.length());
+    let current = Q::from_columns(M3 { x: across.neg(), y: across.cross(along), z: along });
+    let model = shoulder.mul(current.conjugate());
+    let v = flip_sign_by(model.v, start.determinant());
+    let local = V3 {
+        x: start.x.dot(v) / start.x.length(),
+        y: start.y.dot(v) / start.y.length(),
+        z: start.z.dot(v) / start.z.length(),
+    };
+    if !common {
+        return None;
+    }
+    let (start, mid) = (canonical(Q { v: local, w: model.w }), canonical(mid_turn));
+    Some(([start.v.x, start.v.y, start.v.z, start.w], [mid.v.x, mid.v.y, mid.v.z, mid.w], reached))
+}
+
+/// Every job of `jobs` into `corrections` on lanes `L`: all checked first (the lowest bad
+/// index, nothing written), then chunk by chunk; the last chunk is padded with its first job.
+#[inline(always)]
+pub(super) fn solve_jobs<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+    jobs: &[J],
+    corrections: &mut [J::Correction],
+) -> Result<(), BatchError> {
+    // Without a branch per job first (the common answer), exactly if that is not sure.
+    if !jobs.iter().fold(true, |all, job| all & job.certainly_valid()) {
+        if let Some((index, error)) = jobs.iter().enumerate().find_map(|(i, job)| job.validate().err().map(|e| (i, e)))
+        {
+            return Err(BatchError { index, error });
+        }
+    }
+    // The buffers outside the loop: set once per call, not once per chunk.
+    let mut columns = [[ScalarOf::<L>::default(); MAX_LANES]; COLUMNS];
+    let mut numbers = [[ScalarOf::<L>::default(); MAX_LANES]; 9];
+    for start in (0..jobs.len()).step_by(L::COUNT) {
+        let end = jobs.len().min(start + L::COUNT);
+        for (lane, index) in (start..start + L::COUNT).enumerate() {
+            // The last chunk's missing lanes repeat its first job.
+            let job = jobs.get(index).unwrap_or(&jobs[start]);
+            for (column, value) in columns.iter_mut().zip(job.columns()) {
+                column[lane] = value;
+            }
+        }
+        let lanes: [L; COLUMNS] = core::array::from_fn(|k| L::load(&columns[k][..L::COUNT]));
+        match solve_lanes::<L, J>(&lanes) {
+            Some((start_q, mid_q, reached)) => {
+                for (values, lane) in numbers.iter_mut().zip(start_q.into_iter().chain(mid_q).chain([reached])) {
+                    lane.store(&mut values[..L::COUNT]);
+                }
+                for (lane, out) in corrections[start..end].iter_mut().enumerate() {
+                    let at = |k: usize| numbers[k][lane];
+                    *out =
+                        J::correction([at(0), at(1), at(2), at(3)], [at(4), at(5), at(6), at(7)], at(8).into() > 0.5);
+                }
+            }
+            None => solve_each(&jobs[start..end], &mut corrections[start..end], start)?,
+        }
+    }
+    Ok(())
+}
+
+/// A chunk with a job the lanes leave to `solve`, job by job.
+#[cold]
+#[inline(never)]
+fn solve_each<J: BatchJob>(jobs: &[J], corrections: &mut [J::Correction], offset: usize) -> Result<(), BatchError> {
+    for (index, (job, out)) in jobs.iter().zip(corrections).enumerate() {
+        *out = job.solve_validated().map_err(|error| BatchError { index: offset + index, error })?;
+    }
+    Ok(())
+}
+
+/// The f32 jobs on the best lanes this CPU has.
+pub(crate) fn solve_many_f32<J: BatchJob<Scalar = f32>>(
+    jobs: &[J],
+    corrections: &mut [J::Correction],
+) -> Result<(), BatchError> {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(result) = super::avx::solve_jobs_f32(jobs, corrections) {
+        return result;
+    }
+    solve_jobs::<wide::f32x8, J>(jobs, corrections)
+}
+
+/// The f64 jobs on the best lanes this CPU has.
+pub(crate) fn solve_many_f64<J: BatchJob<Scalar = f64>>(
+    jobs: &[J],
+    corrections: &mut [J::Correction],
+) -> Result<(), BatchError> {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(result) = super::avx::solve_jobs_f64(jobs, corrections) {
+        return result;
+    }
+    solve_jobs::<wide::f64x4, J>(jobs, corrections)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{DTwoBoneIk, TwoBoneCorrection, TwoBoneIk};
+    use glam::{DMat4, DQuat, DVec3, Quat};
+
+    /// Chains of every common kind, from a fixed seed: random bind poses, some scaled, some
+    /// mirroring, with twist, softening, and targets beyond the reach or inside the fold. Made
+    /// in f64 (in f32 their hinges would be skewed by rounding at f64's tolerance).
+    fn common_jobs_f64(count: usize) -> Vec<DTwoBoneIk> {
+        let mut state = 0x51D5_u64;
+        let mut next = move || {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            (z ^ (z >> 31)) as f64 / 2f64.powi(64)
+        };
+        (0..count)
+            .map(|i| {
+                let axis = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5).normalize_or(DVec3::X);
+                let rotation = DQuat::from_axis_angle(axis, 6.0 * next() - 3.0);
+                let position = DVec3::new(next(), next(), next()) * 2.0 - 1.0;
+                let (l1, l2, bend) = (0.3 + 0.7 * next(), 0.3 + 0.7 * next(), 0.2 + 2.5 * next());
+                let scale = match i % 3 {
+                    0 => DVec3::ONE,
+                    1 => DVec3::new(1.5, 0.7, 2.0),
+                    _ => DVec3::new(-1.0, 1.0, 1.0),
+                };
+                let start = DMat4::from_rotation_translation(rotation, position) * DMat4::from_scale(scale);
+                // Each joint's local transform undoes its parent's scale and applies its own.
+                let local = |bend: f64, length: f64| {
+                    DMat4::from_scale(scale.recip())
+                        * DMat4::from_rotation_translation(DQuat::from_rotation_z(bend), DVec3::Y * length)
+                        * DMat4::from_scale(scale)
+                };
+                let mid = start * local(bend, l1);
+                let end = mid * local(0.0, l2);
+                let direction = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5).normalize_or(DVec3::Z);
+                let (min, max) = ((l1 - l2).abs(), l1 + l2);
+                let fraction = [0.05 + 0.9 * next(), 1.5, 0.3][i % 5 / 2];
+                let target = position + direction * (min + fraction * (max - min));
+                let pole = direction.any_orthonormal_vector() + direction * (next() - 0.5);
+                let mid_axis = if scale.x < 0.0 { DVec3::Z } else { -DVec3::Z };
+                let twist = if i % 4 == 1 { 3.0 * next() - 1.5 } else { 0.0 };
+                let soften = if i % 7 == 3 { 0.8 } else { 1.0 };
+                DTwoBoneIk { start, mid, end, target, pole, mid_axis, twist, soften, weight: 1.0 }
+            })
+            .collect()
+    }
+
+    /// The same chains in f32.
+    fn common_jobs(count: usize) -> Vec<TwoBoneIk> {
+        common_jobs_f64(count)
+            .iter()
+            .map(|job| TwoBoneIk {
+                start: job.start.as_mat4(),
+                mid: job.mid.as_mat4(),
+                end: job.end.as_mat4(),
+                target: job.target.as_vec3(),
+                pole: job.pole.as_vec3(),
+                mid_axis: job.mid_axis.as_vec3(),
+                twist: job.twist as f32,
+                soften: job.soften as f32,
+                weight: job.weight as f32,
+            })
+            .collect()
+    }
+
+    fn angle(a: Quat, b: Quat) -> f32 {
+        let relative = a.conjugate() * b;
+        2.0 * relative.xyz().length().atan2(relative.w.abs())
+    }
+
+    /// Every chunk of common jobs is solved on the lanes (none left to `solve`), as `solve`
+    /// solves it.
+    fn common_jobs_are_solved_on<L: Lanes<Arm = crate::Arm>>() {
+        let jobs = common_jobs(8 * L::COUNT);
+        for chunk in jobs.chunks(L::COUNT) {
+            let columns: [L; COLUMNS] = core::array::from_fn(|k| {
+                let column: Vec<f32> = chunk.iter().map(|job| job.columns()[k]).collect();
+                L::load(&column)
+            });
+            let (start, mid, reached) = solve_lanes::<L, TwoBoneIk>(&columns).expect("solved on the lanes");
+            let column = |lanes: L| {
+                let mut values = vec![0.0; L::COUNT];
+                lanes.store(&mut values);
+                values
+            };
+            let (start, mid, reached) = (start.map(column), mid.map(column), column(reached));
+            for (lane, job) in chunk.iter().enumerate() {
+                let single = job.solve().unwrap();
+                let quat = |q: &[Vec<f32>; 4]| Quat::from_xyzw(q[0][lane], q[1][lane], q[2][lane], q[3][lane]);
+                assert!(angle(quat(&start), single.start) < 2e-5, "{job:?}: {:?} vs {single:?}", quat(&start));
+                assert!(angle(quat(&mid), single.mid) < 2e-5, "{job:?}: {:?} vs {single:?}", quat(&mid));
+                assert_eq!(reached[lane] > 0.5, single.reached);
+            }
+        }
+    }
+
+    #[test]
+    fn common_jobs_are_solved_on_the_lanes() {
+        common_jobs_are_solved_on::<wide::f32x8>();
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            let jobs = common_jobs(64);
+            let mut lanes = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];
+            // Through the AVX lanes: the same as the portable ones (to rounding: FMA builds).
+            super::super::avx::solve_jobs_f32(&jobs, &mut lanes).unwrap().unwrap();
+            let mut portable = lanes.clone();
+            solve_jobs::<wide::f32x8, TwoBoneIk>(&jobs, &mut portable).unwrap();
+            for (a, b) in lanes.iter().zip(&portable) {
+                assert!(angle(a.start, b.start) < 1e-6 && angle(a.mid, b.mid) < 1e-6 && a.reached == b.reached);
+            }
+        }
+        // The f64 lanes, on the same chains.
+        let jobs = common_jobs_f64(64);
+        for chunk in jobs.chunks(4) {
+            let columns: [wide::f64x4; COLUMNS] = core::array::from_fn(|k| {
+                wide::f64x4::from(
+                    <[f64; 4]>::try_from(chunk.iter().map(|job| job.columns()[k]).collect::<Vec<_>>()).unwrap(),
+                )
+            });
+            let (start, mid, reached) = solve_lanes::<wide::f64x4, DTwoBoneIk>(&columns).expect("solved on the lanes");
+            for (lane, job) in chunk.iter().enumerate() {
+                let single = job.solve().unwrap();
+                let quat = |q: &[wide::f64x4; 4]| DQuat::from_array(q.map(|c| c.to_array()[lane]));
+                assert!(quat(&start).abs_diff_eq(single.start, 1e-12), "{job:?}: {:?} vs {single:?}", quat(&start));
+                assert!(quat(&mid).abs_diff_eq(single.mid, 1e-12), "{job:?}: {:?} vs {single:?}", quat(&mid));
+                assert_eq!(reached.to_array()[lane] > 0.5, single.reached);
+            }
+        }
+    }
+}
