@@ -4,7 +4,7 @@
 //! The geometry is the arm kernel's ([`crate::Arm::solve_clamped`]): the pole vector picks the
 //! swivel.
 
-use glam::{DMat3, DMat4, DQuat, DVec3, DVec4, Mat3A, Mat4, Quat, Vec3, Vec3A, Vec4};
+use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
 
 use crate::batch::BatchError;
 use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
@@ -12,7 +12,7 @@ use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
 macro_rules! two_bone {
     (
         $Job:ident, $Correction:ident, $Arm:ident, $Limits:ident, $t:ident, $Vec3:ident, $Quat:ident,
-        $Mat4:ident, $Pose:ident, $Vec4:ident, $Vec3A:ident, $Mat3A:ident, $to3:path, tiny: $tiny:expr, parallel: $parallel:expr, lanes: $lanes:path
+        $Mat4:ident, $Pose:ident, tiny: $tiny:expr, parallel: $parallel:expr, lanes: $lanes:path
     ) => {
         /// Distances below this fraction of the chain's length count as 0.
         const TINY: $t = $tiny;
@@ -287,36 +287,6 @@ macro_rules! two_bone {
                 $lanes(jobs, corrections)
             }
 
-            /// True when [`Self::validate`] certainly accepts the job (false says nothing): its
-            /// tests with squared lengths and ranges well inside the accepted ones, without a
-            /// branch or a square root, for `solve_many`'s pass over every job.
-            #[inline(always)]
-            fn certainly_valid(&self) -> bool {
-                let (start, mid, end) = (&self.start, &self.mid, &self.end);
-                // Finite: every number times 0 summed is 0 (a sum that overflows says "not sure").
-                let columns = (start.x_axis + start.y_axis) + (start.z_axis + start.w_axis)
-                    + (mid.x_axis + mid.y_axis) + (mid.z_axis + mid.w_axis)
-                    + (end.x_axis + end.y_axis) + (end.z_axis + end.w_axis);
-                let (target, pole, axis) = (self.target, self.pole, self.mid_axis);
-                let vectors = target + pole + axis;
-                let others = $Vec4::new(vectors.x, vectors.y, vectors.z, self.twist + self.soften + self.weight);
-                let finite = (columns + others) * 0.0 == $Vec4::ZERO;
-                // Squared lengths and the start's determinant far from under- and overflow,
-                // |mid_axis|² within [0.998001, 1.002001] (|mid_axis| within 1e-3 of 1) less a margin.
-                let (s, m, e) = ($to3(start.w_axis), $to3(mid.w_axis), $to3(end.w_axis));
-                let (upper, lower) = ((m - s).length_squared(), (e - m).length_squared());
-                let hinge = ($Mat3A::from_mat4(*mid) * $Vec3A::from(axis)).length_squared();
-                let determinant = $Mat3A::from_mat4(*start).determinant().abs();
-                let sizes = $Vec4::new(upper, lower, hinge, determinant);
-                let moderate = (sizes.cmpge($Vec4::splat(1e-30)) & sizes.cmple($Vec4::splat(1e30))).all();
-                let unit = (axis.length_squared() >= 0.9981) & (axis.length_squared() <= 1.0019);
-                // min(L1, L2) ≥ MIN_RATIO (L1 + L2) follows from min ≥ 2 MIN_RATIO max.
-                let ratio = 4.01 * $Arm::MIN_RATIO * $Arm::MIN_RATIO;
-                let proportioned = upper.min(lower) >= ratio * upper.max(lower);
-                let near = ($Vec3A::from(target) - s).length_squared() <= 1e30;
-                finite & moderate & unit & proportioned & near
-            }
-
             /// The input checks of [`Self::solve`]. Inline, so that the solve shares what both
             /// compute (the bone lengths, the hinge).
             #[inline(always)]
@@ -370,20 +340,18 @@ macro_rules! two_bone {
             const PARALLEL: f64 = PARALLEL as f64;
 
             #[inline(always)]
-            fn columns(&self) -> [$t; crate::batch::two_bone::COLUMNS] {
+            fn quads(&self) -> [[$t; 4]; crate::batch::two_bone::QUADS] {
                 let ([a, b, c, s], [d, e, f, m]) = (self.start.to_cols_array_2d(), self.mid.to_cols_array_2d());
-                let (end, t, p, h) = (self.end.w_axis, self.target, self.pole, self.mid_axis);
+                let (t, p, h) = (self.target, self.pole, self.mid_axis);
                 [
-                    a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], s[0], s[1], s[2],
-                    d[0], d[1], d[2], e[0], e[1], e[2], f[0], f[1], f[2], m[0], m[1], m[2],
-                    end.x, end.y, end.z, t.x, t.y, t.z, p.x, p.y, p.z, h.x, h.y, h.z,
-                    self.twist, self.soften, self.weight,
+                    a, b, c, s, d, e, f, m, self.end.w_axis.to_array(),
+                    [t.x, t.y, t.z, p.x],
+                    [p.y, p.z, h.x, h.y],
+                    [h.z, self.twist, self.soften, self.weight],
+                    self.end.x_axis.to_array(),
+                    self.end.y_axis.to_array(),
+                    self.end.z_axis.to_array(),
                 ]
-            }
-
-            #[inline(always)]
-            fn certainly_valid(&self) -> bool {
-                $Job::certainly_valid(self)
             }
 
             fn validate(&self) -> Result<(), IkError> {
@@ -437,12 +405,12 @@ macro_rules! two_bone {
 
 mod single {
     use super::*;
-    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, JointLimits, f32, Vec3, Quat, Mat4, ArmPose, Vec4, Vec3A, Mat3A, Vec3A::from_vec4, tiny: 1e-6, parallel: 1e-4, lanes: crate::batch::two_bone::solve_many_f32);
+    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, JointLimits, f32, Vec3, Quat, Mat4, ArmPose, tiny: 1e-6, parallel: 1e-4, lanes: crate::batch::two_bone::solve_many_f32);
 }
 
 mod double {
     use super::*;
-    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, DJointLimits, f64, DVec3, DQuat, DMat4, DArmPose, DVec4, DVec3, DMat3, DVec4::truncate, tiny: 1e-12, parallel: 1e-9, lanes: crate::batch::two_bone::solve_many_f64);
+    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, DJointLimits, f64, DVec3, DQuat, DMat4, DArmPose, tiny: 1e-12, parallel: 1e-9, lanes: crate::batch::two_bone::solve_many_f64);
 }
 
 pub use double::{DTwoBoneCorrection, DTwoBoneIk};

@@ -272,6 +272,23 @@ trait Lanes: Scalar {
     /// Lane i of the shoulder's and the elbow's `(x, y, z, w)` columns into `poses[i]`
     /// (`COUNT` poses).
     fn scatter(shoulder: [Self; 4], elbow: [Self; 4], poses: &mut [PoseOf<Self>]);
+    /// The columns of `COUNT` two-bone jobs' numbers ([`two_bone::BatchJob::quads`]), job i
+    /// in lane i.
+    #[inline(always)]
+    fn gather_jobs<J: two_bone::BatchJob<Scalar = ScalarOf<Self>>>(jobs: &[J]) -> two_bone::Columns<Self> {
+        two_bone::gather_jobs_through_memory::<Self, J>(jobs)
+    }
+    /// Lane i of the start and mid corrections' `(x, y, z, w)` columns and of `reached` (1 or
+    /// 0) into `corrections[i]` (at most `COUNT`).
+    #[inline(always)]
+    fn scatter_corrections<J: two_bone::BatchJob<Scalar = ScalarOf<Self>>>(
+        start: [Self; 4],
+        mid: [Self; 4],
+        reached: Self,
+        corrections: &mut [J::Correction],
+    ) {
+        two_bone::scatter_corrections_through_memory::<Self, J>(start, mid, reached, corrections)
+    }
 }
 
 /// Every target, `L::COUNT` at a time; the last chunk is padded with a reachable target.

@@ -15,8 +15,10 @@ use super::{BatchError, Lanes, ScalarOf, MAX_LANES};
 use crate::kernel::solve_arm;
 use crate::IkError;
 
-/// How many numbers of a job the lanes read ([`BatchJob::columns`]).
-pub(crate) const COLUMNS: usize = 39;
+/// How many groups of four numbers of a job the lanes read ([`BatchJob::quads`]).
+pub(crate) const QUADS: usize = 15;
+/// A chunk's jobs as lanes: [`BatchJob::quads`] with lane i from job i.
+pub(crate) type Columns<L> = [[L; 4]; QUADS];
 
 /// What the lanes need of a two-bone job, the same for `TwoBoneIk` and `DTwoBoneIk`
 /// (implemented beside them, in `two_bone.rs`).
@@ -25,12 +27,11 @@ pub(crate) trait BatchJob: Copy {
     type Scalar: Copy + Default + Into<f64>;
     /// The job's correction type.
     type Correction: Copy;
-    /// The job's numbers in the order the lanes read them: the start joint's 3×3 columns and
-    /// position (12), the mid joint's (12), the end joint's position (3), the target, the
-    /// pole, the mid axis (9), twist, soften, weight.
-    fn columns(&self) -> [Self::Scalar; COLUMNS];
-    /// True when [`Self::validate`] certainly accepts the job (false says nothing).
-    fn certainly_valid(&self) -> bool;
+    /// The job's numbers in groups of four, as the lanes read them: the start joint's matrix
+    /// columns (4), the mid joint's (4), the end joint's position (and its `w`), then the
+    /// target, the pole, the mid axis, twist, soften and weight (12 numbers in 3), and the end
+    /// joint's other three columns (only checked).
+    fn quads(&self) -> [[Self::Scalar; 4]; QUADS];
     /// `solve`'s checks.
     fn validate(&self) -> Result<(), IkError>;
     /// `solve` for a job that passed [`Self::validate`].
@@ -44,6 +45,12 @@ pub(crate) trait BatchJob: Copy {
     const PARALLEL: f64;
 }
 
+/// Number `k` of the jobs' [`BatchJob::quads`], counted through the groups.
+#[inline(always)]
+fn column<T: Copy>(columns: &Columns<T>, k: usize) -> T {
+    columns[k / 4][k % 4]
+}
+
 /// A 3-vector of lanes.
 #[derive(Clone, Copy)]
 struct V3<T> {
@@ -54,8 +61,8 @@ struct V3<T> {
 
 impl<T: Scalar> V3<T> {
     #[inline(always)]
-    fn at(columns: &[T; COLUMNS], first: usize) -> Self {
-        V3 { x: columns[first], y: columns[first + 1], z: columns[first + 2] }
+    fn at(columns: &Columns<T>, first: usize) -> Self {
+        V3 { x: column(columns, first), y: column(columns, first + 1), z: column(columns, first + 2) }
     }
     #[inline(always)]
     fn add(self, o: Self) -> Self {
@@ -108,9 +115,10 @@ struct M3<T> {
 }
 
 impl<T: Scalar> M3<T> {
+    /// The 3×3 part of a matrix whose four columns start at `first` (four numbers apart).
     #[inline(always)]
-    fn at(columns: &[T; COLUMNS], first: usize) -> Self {
-        M3 { x: V3::at(columns, first), y: V3::at(columns, first + 3), z: V3::at(columns, first + 6) }
+    fn at(columns: &Columns<T>, first: usize) -> Self {
+        M3 { x: V3::at(columns, first), y: V3::at(columns, first + 4), z: V3::at(columns, first + 8) }
     }
     #[inline(always)]
     fn transform(self, v: V3<T>) -> V3<T> {
@@ -180,7 +188,7 @@ fn canonical<L: Lanes>(q: Q<L>) -> Q<L> {
 /// One chunk's jobs solved on the lanes: the corrections' `(x, y, z, w)` columns and the
 /// reached flags (1 or 0), or `None` where a lane needs the scalar solve.
 #[inline(always)]
-fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &[L; COLUMNS]) -> Option<([L; 4], [L; 4], L)> {
+fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> Option<([L; 4], [L; 4], L)> {
     let constant = |value: f64| L::from_f64(value);
     let (zero, one) = (constant(0.0), constant(1.0));
     let max = constant(if core::mem::size_of::<ScalarOf<L>>() == 4 { f32::MAX as f64 } else { f64::MAX });
@@ -190,9 +198,10 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &[L; COLUMNS]) ->
     let mut common = true;
     let mut require = |value: L| common &= value.all_nonnegative();
 
-    let (start, s, mid, m, e) = (M3::at(c, 0), V3::at(c, 9), M3::at(c, 12), V3::at(c, 21), V3::at(c, 24));
-    let (target, pole, mid_axis) = (V3::at(c, 27), V3::at(c, 30), V3::at(c, 33));
-    let (twist, soften, weight) = (c[36], c[37], c[38]);
+    // The columns of `BatchJob::quads`.
+    let (start, s, mid, m, e) = (M3::at(c, 0), V3::at(c, 12), M3::at(c, 16), V3::at(c, 28), V3::at(c, 32));
+    let (target, pole, mid_axis) = (V3::at(c, 36), V3::at(c, 39), V3::at(c, 42));
+    let (twist, soften, weight) = (column(c, 45), column(c, 46), column(c, 47));
     require(weight - one);
 
     // The arm: its lengths in units of L1 + L2, as `Arm::new` computes them (unprescaled).
@@ -305,47 +314,116 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &[L; COLUMNS]) ->
 }
 
 /// Every job of `jobs` into `corrections` on lanes `L`: all checked first (the lowest bad
-/// index, nothing written), then chunk by chunk; the last chunk is padded with its first job.
+/// index, nothing written), then solved chunk by chunk.
 #[inline(always)]
 pub(super) fn solve_jobs<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Result<(), BatchError> {
-    // Without a branch per job first (the common answer), exactly if that is not sure.
-    if !jobs.iter().fold(true, |all, job| all & job.certainly_valid()) {
-        if let Some((index, error)) = jobs.iter().enumerate().find_map(|(i, job)| job.validate().err().map(|e| (i, e)))
-        {
-            return Err(BatchError { index, error });
-        }
-    }
-    // The buffers outside the loop: set once per call, not once per chunk.
-    let mut columns = [[ScalarOf::<L>::default(); MAX_LANES]; COLUMNS];
-    let mut numbers = [[ScalarOf::<L>::default(); MAX_LANES]; 9];
+    // On the lanes, without a branch per job (the common answer), exactly where that is not
+    // sure. (Loops, not a function taking a closure: a closure is compiled without the AVX
+    // lanes' target features, and every lane operation in it would be a call.)
+    let mut padded = None;
     for start in (0..jobs.len()).step_by(L::COUNT) {
         let end = jobs.len().min(start + L::COUNT);
-        for (lane, index) in (start..start + L::COUNT).enumerate() {
-            // The last chunk's missing lanes repeat its first job.
-            let job = jobs.get(index).unwrap_or(&jobs[start]);
-            for (column, value) in columns.iter_mut().zip(job.columns()) {
-                column[lane] = value;
+        if !certainly_valid::<L>(&L::gather_jobs(chunk::<L, J>(jobs, start, &mut padded))) {
+            if let Some((index, error)) =
+                jobs[start..end].iter().enumerate().find_map(|(i, job)| job.validate().err().map(|e| (i, e)))
+            {
+                return Err(BatchError { index: start + index, error });
             }
         }
-        let lanes: [L; COLUMNS] = core::array::from_fn(|k| L::load(&columns[k][..L::COUNT]));
-        match solve_lanes::<L, J>(&lanes) {
+    }
+    for start in (0..jobs.len()).step_by(L::COUNT) {
+        let end = jobs.len().min(start + L::COUNT);
+        match solve_lanes::<L, J>(&L::gather_jobs(chunk::<L, J>(jobs, start, &mut padded))) {
             Some((start_q, mid_q, reached)) => {
-                for (values, lane) in numbers.iter_mut().zip(start_q.into_iter().chain(mid_q).chain([reached])) {
-                    lane.store(&mut values[..L::COUNT]);
-                }
-                for (lane, out) in corrections[start..end].iter_mut().enumerate() {
-                    let at = |k: usize| numbers[k][lane];
-                    *out =
-                        J::correction([at(0), at(1), at(2), at(3)], [at(4), at(5), at(6), at(7)], at(8).into() > 0.5);
-                }
+                L::scatter_corrections::<J>(start_q, mid_q, reached, &mut corrections[start..end])
             }
             None => solve_each(&jobs[start..end], &mut corrections[start..end], start)?,
         }
     }
     Ok(())
+}
+
+/// The chunk of `L::COUNT` jobs from `start`; the last one padded with its first job (in
+/// `padded`, made only then).
+#[inline(always)]
+fn chunk<'a, L: Lanes, J: BatchJob>(jobs: &'a [J], start: usize, padded: &'a mut Option<[J; MAX_LANES]>) -> &'a [J] {
+    let end = jobs.len().min(start + L::COUNT);
+    if end - start == L::COUNT {
+        &jobs[start..end]
+    } else {
+        let padded = padded.insert([jobs[start]; MAX_LANES]);
+        padded[..end - start].copy_from_slice(&jobs[start..end]);
+        &padded[..L::COUNT]
+    }
+}
+
+/// True when `validate` certainly accepts every lane's job (false says nothing): finite
+/// numbers, a unit mid axis, and lengths, the start joint's determinant and the hinge's image
+/// well inside the ranges the checks accept (squared: no square root).
+#[inline(always)]
+fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
+    let constant = |value: f64| L::from_f64(value);
+    // `x · 0` is ±0 for a finite x and NaN otherwise; a sum of ±0s is ±0.
+    let zeros = c.iter().flatten().fold(constant(0.0), |sum, &x| sum + x * constant(0.0));
+    let mut valid = (-zeros.abs()).all_nonnegative();
+    let mut require = |value: L| valid &= value.all_nonnegative();
+    let (start, s, mid, m, e) = (M3::at(c, 0), V3::at(c, 12), M3::at(c, 16), V3::at(c, 28), V3::at(c, 32));
+    let (target, mid_axis) = (V3::at(c, 36), V3::at(c, 42));
+    // |mid_axis| within 1e-3 of 1: its square within [0.998001, 1.002001], less a margin.
+    let axis = mid_axis.dot(mid_axis);
+    require(axis - constant(0.9981));
+    require(constant(1.0019) - axis);
+    let (upper, lower) = (m.sub(s), e.sub(m));
+    let (upper, lower) = (upper.dot(upper), lower.dot(lower));
+    let hinge = mid.transform(mid_axis);
+    for size in [upper, lower, hinge.dot(hinge), start.determinant().abs()] {
+        require(size - constant(1e-30));
+        require(constant(1e30) - size);
+    }
+    // min(L1, L2) ≥ MIN_RATIO (L1 + L2) follows from min ≥ 2 MIN_RATIO max.
+    let ratio: f64 = <L::Arm as super::BatchArm>::MIN_RATIO.into();
+    require(upper.min(lower) - constant(4.01 * ratio * ratio) * upper.max(lower));
+    let reach = target.sub(s);
+    require(constant(1e30) - reach.dot(reach));
+    valid
+}
+
+/// [`Lanes::gather_jobs`] through memory: each job's numbers stored into its lane of every
+/// column, the columns loaded (the portable lanes' way; the AVX lanes transpose registers).
+#[inline(always)]
+pub(super) fn gather_jobs_through_memory<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(jobs: &[J]) -> Columns<L> {
+    let mut columns = [[[ScalarOf::<L>::default(); MAX_LANES]; 4]; QUADS];
+    for (lane, job) in jobs.iter().enumerate() {
+        let quads = job.quads();
+        for (q, quad) in quads.iter().enumerate() {
+            for (k, &value) in quad.iter().enumerate() {
+                columns[q][k][lane] = value;
+            }
+        }
+    }
+    columns.map(|quad| quad.map(|values| L::load(&values[..L::COUNT])))
+}
+
+/// [`Lanes::scatter_corrections`] through memory: every column stored, each correction read
+/// from its lane (`corrections` may be shorter than a chunk: the padded last one).
+#[inline(always)]
+pub(super) fn scatter_corrections_through_memory<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+    start: [L; 4],
+    mid: [L; 4],
+    reached: L,
+    corrections: &mut [J::Correction],
+) {
+    let mut numbers = [[ScalarOf::<L>::default(); MAX_LANES]; 9];
+    for (values, lane) in numbers.iter_mut().zip(start.into_iter().chain(mid).chain([reached])) {
+        lane.store(&mut values[..L::COUNT]);
+    }
+    for (lane, out) in corrections.iter_mut().enumerate() {
+        let at = |k: usize| numbers[k][lane];
+        *out = J::correction([at(0), at(1), at(2), at(3)], [at(4), at(5), at(6), at(7)], at(8).into() > 0.5);
+    }
 }
 
 /// A chunk with a job the lanes leave to `solve`, job by job.
@@ -461,10 +539,7 @@ mod tests {
     fn common_jobs_are_solved_on<L: Lanes<Arm = crate::Arm>>() {
         let jobs = common_jobs(8 * L::COUNT);
         for chunk in jobs.chunks(L::COUNT) {
-            let columns: [L; COLUMNS] = core::array::from_fn(|k| {
-                let column: Vec<f32> = chunk.iter().map(|job| job.columns()[k]).collect();
-                L::load(&column)
-            });
+            let columns = gather_jobs_through_memory::<L, TwoBoneIk>(chunk);
             let (start, mid, reached) = solve_lanes::<L, TwoBoneIk>(&columns).expect("solved on the lanes");
             let column = |lanes: L| {
                 let mut values = vec![0.0; L::COUNT];
@@ -500,11 +575,7 @@ mod tests {
         // The f64 lanes, on the same chains.
         let jobs = common_jobs_f64(64);
         for chunk in jobs.chunks(4) {
-            let columns: [wide::f64x4; COLUMNS] = core::array::from_fn(|k| {
-                wide::f64x4::from(
-                    <[f64; 4]>::try_from(chunk.iter().map(|job| job.columns()[k]).collect::<Vec<_>>()).unwrap(),
-                )
-            });
+            let columns = gather_jobs_through_memory::<wide::f64x4, DTwoBoneIk>(chunk);
             let (start, mid, reached) = solve_lanes::<wide::f64x4, DTwoBoneIk>(&columns).expect("solved on the lanes");
             for (lane, job) in chunk.iter().enumerate() {
                 let single = job.solve().unwrap();
