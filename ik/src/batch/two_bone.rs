@@ -214,20 +214,23 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let (l1_unit, l2_unit) = (l1 * one * inverse_scale, l2 * one * inverse_scale);
     let delta = (l1_unit - l2_unit) * (l1_unit + l2_unit);
 
-    // The target, softened.
+    // The target, softened (skipped for a chunk without softening: soften ≥ 1 everywhere).
     let to_target = target.sub(s);
     let distance = to_target.length();
     let soft_reach = scale * soften.max(zero).min(one);
-    let rest = scale - soft_reach;
-    let alpha = (distance - soft_reach) / rest;
-    let ratio = constant(3.0) / (alpha + constant(3.0));
-    let ratio = ratio * ratio;
-    let softened = soft_reach + rest - rest * (ratio * ratio);
-    let soft = to_target.scale(softened / distance);
-    // Softened where distance > soft_reach, rest > 0 and distance > 0.
-    let softening = (soft_reach - distance).select(zero, (-rest).select(zero, (-distance).select(zero, one)));
-    let to_target = V3::select(-softening, to_target, soft);
-    let target_distance = (-softening).select(distance, soft.length());
+    let (to_target, target_distance) = if (soften - one).all_nonnegative() {
+        (to_target, distance)
+    } else {
+        let rest = scale - soft_reach;
+        let alpha = (distance - soft_reach) / rest;
+        let ratio = constant(3.0) / (alpha + constant(3.0));
+        let ratio = ratio * ratio;
+        let softened = soft_reach + rest - rest * (ratio * ratio);
+        let soft = to_target.scale(softened / distance);
+        // Softened where distance > soft_reach, rest > 0 and distance > 0.
+        let softening = (soft_reach - distance).select(zero, (-rest).select(zero, (-distance).select(zero, one)));
+        (V3::select(-softening, to_target, soft), (-softening).select(distance, soft.length()))
+    };
     let reached = (soft_reach - distance).select((l1 - l2).abs() - distance, one).select(zero, one);
 
     // The hinge, the other way round where the mid joint mirrors.
@@ -257,9 +260,14 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     require(length - min_positive);
     require(max - length);
     let (sin, cos) = (sin / length, cos / length);
-    require(constant(<L::Arm as super::BatchArm>::SIN_COS_LIMIT.into()) - twist.abs());
-    let (sin_twist, cos_twist) = twist.sin_cos();
-    let (sin, cos) = (sin * cos_twist + cos * sin_twist, cos * cos_twist - sin * sin_twist);
+    // Turned by the twist (skipped for a chunk without one, as `solve` skips a zero twist).
+    let (sin, cos) = if (-twist.abs()).all_nonnegative() {
+        (sin, cos)
+    } else {
+        require(constant(<L::Arm as super::BatchArm>::SIN_COS_LIMIT.into()) - twist.abs());
+        let (sin_twist, cos_twist) = twist.sin_cos();
+        (sin * cos_twist + cos * sin_twist, cos * cos_twist - sin * sin_twist)
+    };
 
     // Clamped into the reachable shell along its direction, then the kernel.
     let (near, far) = ((l1 - l2).abs(), scale);
