@@ -329,8 +329,9 @@ pub(super) fn solve_jobs<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     corrections: &mut [J::Correction],
 ) -> Result<(), BatchError> {
     // On the lanes, without a branch per job (the common answer), exactly where that is not
-    // sure. (Loops, not a function taking a closure: a closure is compiled without the AVX
-    // lanes' target features, and every lane operation in it would be a call.)
+    // sure; every chunk before anything is written. (Loops, not a function taking a closure:
+    // a closure is compiled without the AVX lanes' target features, and every lane operation
+    // in it would be a call.)
     let mut padded = None;
     for start in (0..jobs.len()).step_by(L::COUNT) {
         let end = jobs.len().min(start + L::COUNT);
@@ -375,8 +376,9 @@ fn chunk<'a, L: Lanes, J: BatchJob>(jobs: &'a [J], start: usize, padded: &'a mut
 fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
     let constant = |value: f64| L::from_f64(value);
     // `x · 0` is ±0 for a finite x and NaN otherwise; a sum of ±0s is ±0.
-    let zeros = c.iter().flatten().fold(constant(0.0), |sum, &x| sum + x * constant(0.0));
-    let mut valid = (-zeros.abs()).all_nonnegative();
+    // Summed first: a sum that overflows says "not sure".
+    let sum = c.iter().flatten().fold(constant(0.0), |sum, &x| sum + x);
+    let mut valid = (-(sum * constant(0.0)).abs()).all_nonnegative();
     let mut require = |value: L| valid &= value.all_nonnegative();
     let (start, s, mid, m, e) = (M3::at(c, 0), V3::at(c, 12), M3::at(c, 16), V3::at(c, 28), V3::at(c, 32));
     let (target, mid_axis) = (V3::at(c, 36), V3::at(c, 42));
