@@ -275,9 +275,43 @@ macro_rules! two_bone {
                 Ok($Correction { start: blend(start), mid: blend(mid), reached: false })
             }
 
-            /// Solves every job of `jobs` into `corrections` (same length). On an error nothing is
-            /// written and the lowest index that fails is returned with its error: every job is
-            /// checked first, and a job that passes the checks is always solved.
+            /// Solves every job of `jobs` into `corrections` (same length), several at a time on
+            /// SIMD lanes (as
+            #[doc = concat!("[`crate::", stringify!($Arm), "::solve_many`]: sixteen `f32` or eight `f64` lanes where the CPU")]
+            /// has AVX2, `wide`'s elsewhere). Each correction is [`Self::solve`]'s to rounding
+            /// (not bit for bit: the lanes build the chain's frame quaternion without
+            /// branches); a chunk with a job the lanes leave to `solve` (a weight below 1, a pole
+            /// along the target line, a target at the start joint or next to the kernel's Z
+            /// axis, a skewed hinge, a mid joint turning by nearly half a turn) is solved by it.
+            ///
+            /// On an error nothing is written and the lowest index that fails is returned with
+            /// its error: every job is checked first, and a job that passes the checks is
+            /// always solved.
+            ///
+            /// ```
+            #[doc = concat!("use glam::{", stringify!($Mat4), " as M, ", stringify!($Vec3), " as V};")]
+            #[doc = concat!("let job = ik::", stringify!($Job), " {")]
+            ///     start: M::IDENTITY,
+            ///     mid: M::from_translation(V::X),
+            ///     end: M::from_translation(2.0 * V::X),
+            ///     target: V::new(1.0, 1.0, 0.0),
+            ///     pole: V::Y,
+            ///     mid_axis: V::Z,
+            ///     twist: 0.0,
+            ///     soften: 1.0,
+            ///     weight: 1.0,
+            /// };
+            #[doc = concat!("let jobs: Vec<_> = (0..20).map(|i| ik::", stringify!($Job), " { target: V::new(1.0, 1.0, 0.05 * i as ", stringify!($t), "), ..job }).collect();")]
+            /// let mut out = vec![job.solve()?; jobs.len()];
+            #[doc = concat!("ik::", stringify!($Job), "::solve_many(&jobs, &mut out).unwrap();")]
+            /// let single = jobs[7].solve()?;
+            /// assert!(out[7].start.abs_diff_eq(single.start, 1e-5) && out[7].reached);
+            /// let mut bad = jobs.clone();
+            /// bad[3].mid_axis = V::ONE;
+            #[doc = concat!("let error = ik::", stringify!($Job), "::solve_many(&bad, &mut out).unwrap_err();")]
+            /// assert_eq!((error.index, error.error), (3, ik::IkError::InvalidAxis));
+            /// # Ok::<(), ik::IkError>(())
+            /// ```
             ///
             /// # Panics
             ///
