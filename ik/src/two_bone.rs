@@ -12,7 +12,8 @@ use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
 macro_rules! two_bone {
     (
         $Job:ident, $Correction:ident, $Arm:ident, $Limits:ident, $t:ident, $Vec3:ident, $Quat:ident,
-        $Mat4:ident, $Pose:ident, tiny: $tiny:expr, parallel: $parallel:expr, lanes: $lanes:path
+        $Mat4:ident, $Pose:ident, tiny: $tiny:expr, parallel: $parallel:expr, lanes: $lanes:path,
+        other: $Other:ident $as_other:ident $other_t:ty, back: $as_back:ident, $as_mat4:ident $as_vec3:ident
     ) => {
         /// Distances below this fraction of the chain's length count as 0.
         const TINY: $t = $tiny;
@@ -321,6 +322,36 @@ macro_rules! two_bone {
                 $lanes(jobs, corrections)
             }
 
+            /// The same job in the other precision (glam's `as_*` conversions of every field).
+            ///
+            /// ```
+            #[doc = concat!("let job = ik::", stringify!($Job), " {")]
+            #[doc = concat!("    start: glam::", stringify!($Mat4), "::IDENTITY,")]
+            #[doc = concat!("    mid: glam::", stringify!($Mat4), "::from_translation(glam::", stringify!($Vec3), "::X),")]
+            #[doc = concat!("    end: glam::", stringify!($Mat4), "::from_translation(2.0 * glam::", stringify!($Vec3), "::X),")]
+            #[doc = concat!("    target: glam::", stringify!($Vec3), "::new(1.0, 1.0, 0.0),")]
+            #[doc = concat!("    pole: glam::", stringify!($Vec3), "::Y,")]
+            #[doc = concat!("    mid_axis: glam::", stringify!($Vec3), "::Z,")]
+            ///     twist: 0.0,
+            ///     soften: 1.0,
+            ///     weight: 1.0,
+            /// };
+            #[doc = concat!("assert_eq!(job.", stringify!($as_other), "().", stringify!($as_back), "(), job);")]
+            /// ```
+            pub fn $as_other(&self) -> crate::$Other {
+                crate::$Other {
+                    start: self.start.$as_mat4(),
+                    mid: self.mid.$as_mat4(),
+                    end: self.end.$as_mat4(),
+                    target: self.target.$as_vec3(),
+                    pole: self.pole.$as_vec3(),
+                    mid_axis: self.mid_axis.$as_vec3(),
+                    twist: self.twist as $other_t,
+                    soften: self.soften as $other_t,
+                    weight: self.weight as $other_t,
+                }
+            }
+
             /// The input checks of [`Self::solve`]. Inline, so that the solve shares what both
             /// compute (the bone lengths, the hinge).
             #[inline(always)]
@@ -439,12 +470,14 @@ macro_rules! two_bone {
 
 mod single {
     use super::*;
-    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, JointLimits, f32, Vec3, Quat, Mat4, ArmPose, tiny: 1e-6, parallel: 1e-4, lanes: crate::batch::two_bone::solve_many_f32);
+    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, JointLimits, f32, Vec3, Quat, Mat4, ArmPose, tiny: 1e-6, parallel: 1e-4, lanes: crate::batch::two_bone::solve_many_f32,
+        other: DTwoBoneIk as_f64 f64, back: as_f32, as_dmat4 as_dvec3);
 }
 
 mod double {
     use super::*;
-    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, DJointLimits, f64, DVec3, DQuat, DMat4, DArmPose, tiny: 1e-12, parallel: 1e-9, lanes: crate::batch::two_bone::solve_many_f64);
+    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, DJointLimits, f64, DVec3, DQuat, DMat4, DArmPose, tiny: 1e-12, parallel: 1e-9, lanes: crate::batch::two_bone::solve_many_f64,
+        other: TwoBoneIk as_f32 f32, back: as_f64, as_mat4 as_vec3);
 }
 
 pub use double::{DTwoBoneCorrection, DTwoBoneIk};

@@ -353,17 +353,7 @@ proptest! {
         for (job, many) in jobs.iter().zip(&out) {
             assert_same_correction(&job.solve().unwrap(), many);
         }
-        let doubles: Vec<DTwoBoneIk> = jobs.iter().map(|job| DTwoBoneIk {
-            start: job.start.as_dmat4(),
-            mid: job.mid.as_dmat4(),
-            end: job.end.as_dmat4(),
-            target: job.target.as_dvec3(),
-            pole: job.pole.as_dvec3(),
-            mid_axis: job.mid_axis.as_dvec3(),
-            twist: job.twist as f64,
-            soften: job.soften as f64,
-            weight: job.weight as f64,
-        }).collect();
+        let doubles: Vec<DTwoBoneIk> = jobs.iter().map(TwoBoneIk::as_f64).collect();
         let mut out = vec![ik::DTwoBoneCorrection { start: DQuat::NAN, mid: DQuat::NAN, reached: false }; jobs.len()];
         DTwoBoneIk::solve_many(&doubles, &mut out).unwrap();
         for (job, many) in doubles.iter().zip(&out) {

@@ -523,20 +523,7 @@ mod tests {
 
     /// The same chains in f32.
     fn common_jobs(count: usize) -> Vec<TwoBoneIk> {
-        common_jobs_f64(count)
-            .iter()
-            .map(|job| TwoBoneIk {
-                start: job.start.as_mat4(),
-                mid: job.mid.as_mat4(),
-                end: job.end.as_mat4(),
-                target: job.target.as_vec3(),
-                pole: job.pole.as_vec3(),
-                mid_axis: job.mid_axis.as_vec3(),
-                twist: job.twist as f32,
-                soften: job.soften as f32,
-                weight: job.weight as f32,
-            })
-            .collect()
+        common_jobs_f64(count).iter().map(DTwoBoneIk::as_f32).collect()
     }
 
     fn angle(a: Quat, b: Quat) -> f32 {
