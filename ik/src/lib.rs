@@ -36,10 +36,12 @@
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
+mod arm;
 mod batch;
 mod error;
 mod kernel;
 mod limits;
+mod precision;
 mod sin_cos;
 mod solver;
 mod two_bone;

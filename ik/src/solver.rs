@@ -1,34 +1,15 @@
-//! The public solver: input checks, the degenerate cases, and the f32/f64 twins.
+//! The public solver's f32 and f64 twins: `Arm`, `DArm` and their poses, thin wrappers of the
+//! generic solver in `arm.rs` (glam's types in, arrays to it, glam's types out).
 
 use glam::{DQuat, DVec3, Quat, Vec3};
 
-use crate::kernel::solve_arm;
+use crate::arm::{swivel_sin_cos_towards, ArmOf, UnitArm};
+use crate::precision::Precision;
 use crate::IkError;
-
-/// An arm's lengths as the `cga!` kernel takes them, in units of `L1 + L2`.
-#[derive(Clone, Copy, PartialEq)]
-pub(crate) struct UnitArm<T> {
-    pub l1: T,
-    pub l2: T,
-    /// `L1² − L2²`, factored so that it is exactly 0 for equal lengths.
-    pub delta: T,
-    /// `1 / (prescale · (L1 + L2))`: targets in units of `L1 + L2` are
-    /// `(pw · prescale) · inverse_scale`.
-    pub inverse_scale: T,
-    /// 1, or a power of two for arms so short (subnormal) that `1 / (L1 + L2)` overflows.
-    pub prescale: T,
-    /// Squared distances (unscaled) that are certainly within the tolerant shell: a finite
-    /// target with `inside ≤ |pw|² ≤ outside` needs no further check.
-    pub inside: T,
-    /// See `inside`.
-    pub outside: T,
-}
 
 macro_rules! arm_solver {
     (
-        $Arm:ident, $Pose:ident, $Pose7:ident, $solve:ident, $t:ident, $Vec3:ident, $Quat:ident,
-        tolerance: $tolerance:expr, zero_wrist: $zero_wrist:expr, axis: $axis:expr, min_ratio: $min_ratio:expr,
-        sin_cos: $sin_cos:path, sin_cos_limit: $sin_cos_limit:expr
+        $Arm:ident, $Pose:ident, $Pose7:ident, $solve:ident, $t:ident, $Vec3:ident, $Quat:ident
     ) => {
         /// An arm: the upper arm `L1` from the shoulder (at the origin) to the elbow, and the
         /// forearm `L2` from the elbow to the wrist.
@@ -44,15 +25,13 @@ macro_rules! arm_solver {
         /// ```
         #[derive(Clone, Copy, PartialEq)]
         pub struct $Arm {
-            l1: $t,
-            l2: $t,
-            /// What every solve needs of the lengths, in units of `L1 + L2`: computed once.
-            unit: UnitArm<$t>,
+            /// The lengths, and what every solve needs of them (the generic solver).
+            arm: ArmOf<$t>,
         }
 
         impl core::fmt::Debug for $Arm {
             fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-                f.debug_struct(stringify!($Arm)).field("l1", &self.l1).field("l2", &self.l2).finish()
+                f.debug_struct(stringify!($Arm)).field("l1", &self.arm.l1).field("l2", &self.arm.l2).finish()
             }
         }
 
@@ -97,16 +76,6 @@ macro_rules! arm_solver {
             pub wrist: $Quat,
         }
 
-        /// How close to the shoulder a wrist counts as at it, in units of `L1 + L2`.
-        const ZERO_WRIST: $t = $zero_wrist;
-        /// How close to the Z axis a target counts as on it (relative to its distance).
-        const AXIS: $t = $axis;
-
-        /// The rotation taking `+Y` onto `+Z` (a quarter turn about +X).
-        fn turn() -> $Quat {
-            $Quat::from_rotation_x(core::f64::consts::FRAC_PI_2 as $t)
-        }
-
         /// A unit quaternion with `w ≥ 0` (the same rotation).
         fn canonical(q: $Quat) -> $Quat {
             let q = q.normalize();
@@ -117,22 +86,10 @@ macro_rules! arm_solver {
             }
         }
 
-        impl UnitArm<$t> {
-            fn new(l1: $t, l2: $t) -> Self {
-                let (min, max) = ((l1 - l2).abs(), l1 + l2);
-                // Half the tolerance, so rounding in |pw|² cannot accept what `check` rejects;
-                // a square that under- or overflows is left to `check` too.
-                let slack = 0.5 * $Arm::TOLERANCE * max;
-                let lower = min - slack;
-                let inside = if lower > 0.0 { (lower * lower).max(<$t>::MIN_POSITIVE) } else { 0.0 };
-                let upper = (max + slack) * (max + slack);
-                // If even the upper bound's square underflows, a zero |pw|² says nothing.
-                let outside = if upper >= <$t>::MIN_POSITIVE { upper.min(<$t>::MAX) } else { -1.0 };
-                let prescale = if (1.0 / max).is_finite() { 1.0 } else { (2.0 as $t).powi(32) };
-                let inverse_scale = 1.0 / (max * prescale);
-                let (l1, l2) = (l1 * prescale * inverse_scale, l2 * prescale * inverse_scale);
-                UnitArm { l1, l2, delta: (l1 - l2) * (l1 + l2), inverse_scale, prescale, inside, outside }
-            }
+        /// A pose from the generic solver's quaternions.
+        #[inline(always)]
+        fn pose_of((shoulder, elbow): crate::arm::Quaternions<$t>) -> $Pose {
+            $Pose { shoulder: $Quat::from_array(shoulder), elbow: $Quat::from_array(elbow) }
         }
 
         impl $Arm {
@@ -146,7 +103,7 @@ macro_rules! arm_solver {
             /// assert!(arm.solve(just_outside, 0.0).is_ok());
             /// # Ok::<(), ik::IkError>(())
             /// ```
-            pub const TOLERANCE: $t = $tolerance;
+            pub const TOLERANCE: $t = <$t as Precision>::TOLERANCE;
 
             /// The shortest segment the solver accepts, relative to `L1 + L2`.
             ///
@@ -154,7 +111,7 @@ macro_rules! arm_solver {
             #[doc = concat!("use ik::", stringify!($Arm), " as A;")]
             /// assert_eq!(A::new(1.0, A::MIN_RATIO / 2.0), Err(ik::IkError::DegenerateArm));
             /// ```
-            pub const MIN_RATIO: $t = $min_ratio;
+            pub const MIN_RATIO: $t = <$t as Precision>::MIN_RATIO;
 
             /// An arm with upper arm `l1` and forearm `l2`; both must be finite and positive
             /// ([`IkError::InvalidLength`]), and neither shorter than
@@ -166,14 +123,7 @@ macro_rules! arm_solver {
             #[doc = concat!("assert_eq!(ik::", stringify!($Arm), "::new(", stringify!($t), "::NAN, 1.3), Err(ik::IkError::InvalidLength));")]
             /// ```
             pub fn new(l1: $t, l2: $t) -> Result<Self, IkError> {
-                let valid = |l: $t| l.is_finite() && l > 0.0;
-                if !(valid(l1) && valid(l2) && (l1 + l2).is_finite()) {
-                    Err(IkError::InvalidLength)
-                } else if l1.min(l2) < Self::MIN_RATIO * (l1 + l2) {
-                    Err(IkError::DegenerateArm)
-                } else {
-                    Ok($Arm { l1, l2, unit: UnitArm::new(l1, l2) })
-                }
+                Ok($Arm { arm: ArmOf::new(l1, l2)? })
             }
 
             /// The upper arm's length `L1`.
@@ -183,7 +133,7 @@ macro_rules! arm_solver {
             /// # Ok::<(), ik::IkError>(())
             /// ```
             pub fn upper_arm(&self) -> $t {
-                self.l1
+                self.arm.l1
             }
 
             /// The forearm's length `L2`.
@@ -193,7 +143,7 @@ macro_rules! arm_solver {
             /// # Ok::<(), ik::IkError>(())
             /// ```
             pub fn forearm(&self) -> $t {
-                self.l2
+                self.arm.l2
             }
 
             /// The reachable distances from the shoulder, `(|L1 − L2|, L1 + L2)`.
@@ -204,7 +154,7 @@ macro_rules! arm_solver {
             /// # Ok::<(), ik::IkError>(())
             /// ```
             pub fn reach(&self) -> ($t, $t) {
-                ((self.l1 - self.l2).abs(), self.l1 + self.l2)
+                self.arm.reach()
             }
 
             /// Solves for the wrist target `pw` with the given swivel angle (radians).
@@ -233,12 +183,10 @@ macro_rules! arm_solver {
                 Ok(self.solve_reachable(pw, swivel))
             }
 
-            /// True when [`Self::check`] certainly accepts the target: finite and
-            /// `inside ≤ |pw|² ≤ outside` (NaN fails both comparisons). False says nothing.
+            /// True when [`Self::check`] certainly accepts the target (false says nothing).
             #[inline(always)]
             pub(crate) fn certainly_valid(&self, pw: $Vec3, swivel: $t) -> bool {
-                let squared = pw.length_squared();
-                squared >= self.unit.inside && squared <= self.unit.outside && swivel.is_finite()
+                self.arm.certainly_valid(pw.to_array(), swivel)
             }
 
             /// Like [`Self::solve`], but a target out of reach is moved along its ray to the
@@ -257,124 +205,25 @@ macro_rules! arm_solver {
                 if !swivel.is_finite() {
                     return Err(IkError::NonFinite);
                 }
-                Ok(self.solve_reachable(self.clamped_target(pw)?, swivel))
-            }
-
-            /// The target moved along its ray into the reachable shell (see
-            /// [`Self::solve_clamped`]).
-            fn clamped_target(&self, pw: $Vec3) -> Result<$Vec3, IkError> {
-                if !pw.is_finite() {
-                    return Err(IkError::NonFinite);
-                }
-                let (min, max) = self.reach();
-                let distance = self.distance(pw);
-                if distance == 0.0 && min > 0.0 {
-                    return Err(IkError::Unreachable { distance: 0.0, min: widen(min), max: widen(max) });
-                }
-                // The ray's direction from the target scaled by its largest coordinate: neither
-                // |pw| (which can overflow) nor max / |pw| (which can underflow) is needed.
-                let direction = (pw / pw.abs().max_element()).normalize();
-                Ok(if distance > max {
-                    direction * max
-                } else if distance < min {
-                    direction * min
-                } else {
-                    pw
-                })
-            }
-
-            /// `|pw|`; in units of its largest coordinate where the plain sum of squares would
-            /// overflow or underflow.
-            fn distance(&self, pw: $Vec3) -> $t {
-                let squared = pw.length_squared();
-                if squared.is_finite() && squared >= <$t>::MIN_POSITIVE {
-                    return squared.sqrt();
-                }
-                let largest = pw.abs().max_element();
-                if largest == 0.0 || !largest.is_finite() {
-                    largest
-                } else {
-                    (pw / largest).length() * largest
-                }
+                Ok(pose_of(self.arm.solve_reachable(self.arm.clamped_target(pw.to_array())?, swivel)))
             }
 
             /// The solver proper, for a finite target within the (tolerant) shell. Inline, so
             /// that a caller's loop holds the straight-line kernel (as glam's methods are).
             #[inline]
             pub(crate) fn solve_reachable(&self, pw: $Vec3, swivel: $t) -> $Pose {
-                // Inline polynomials (no libm call, nothing spilled around it); the library
-                // for angles beyond their range.
-                let sin_cos = if swivel.abs() <= $sin_cos_limit { $sin_cos(swivel) } else { swivel.sin_cos() };
-                self.solve_reachable_sin_cos(pw, sin_cos)
+                pose_of(self.arm.solve_reachable(pw.to_array(), swivel))
             }
 
             /// [`Self::solve_reachable`] with the swivel given by its sine and cosine.
             #[inline(always)]
             pub(crate) fn solve_reachable_sin_cos(&self, pw: $Vec3, sin_cos: ($t, $t)) -> $Pose {
-                // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
-                // square of the expansion far from overflow and underflow, whatever the units.
-                // (The same arithmetic as `solve_many`'s lanes, so both give the same poses.)
-                let UnitArm { inverse_scale, prescale, .. } = self.unit;
-                // |pw|² is the one `solve`'s check computed (LLVM shares it); the direction
-                // needs no scaling, the distance one multiplication. A square that overflows
-                // gives n = 0 and one that underflows d = 0: both leave for `solve_rare`.
-                let root = pw.length_squared().sqrt();
-                let n = pw * (1.0 / root);
-                let d = root * inverse_scale;
-                // The rare cases leave by a branch, not by selects that every solve would wait for.
-                if prescale != 1.0 || d < ZERO_WRIST || (n.x.abs() <= AXIS && n.y.abs() <= AXIS) {
-                    return self.solve_rare(pw, sin_cos);
-                }
-                self.kernel(d, n, sin_cos, false)
-            }
-
-            /// [`Self::solve_reachable`] for an arm so short that `1 / (L1 + L2)` overflows, a
-            /// wrist at the shoulder, or a target on the Z axis.
-            #[cold]
-            #[inline(never)]
-            fn solve_rare(&self, pw: $Vec3, sin_cos: ($t, $t)) -> $Pose {
-                let UnitArm { inverse_scale, prescale, .. } = self.unit;
-                let p = pw * prescale * inverse_scale;
-                let d = p.length();
-                // A wrist at the shoulder (reachable only when L1 = L2) has no direction: it is
-                // solved as the limit of targets approaching along +Z, which is on the Z axis.
-                let (d, n) = if d < ZERO_WRIST { (ZERO_WRIST, $Vec3::Z) } else { (d, p * (1.0 / d)) };
-                // On the Z axis the +Z swivel reference is undefined: the target is turned by a
-                // quarter turn about +X, exactly ((x, y, z) → (x, −z, y)), so the kernel's +Z
-                // stands for the world's +Y, and the shoulder is turned back.
-                let turned = n.x.abs() <= AXIS && n.y.abs() <= AXIS;
-                let n = if turned { $Vec3::new(n.x, -n.z, n.y) } else { n };
-                self.kernel(d, n, sin_cos, turned)
-            }
-
-            /// The `cga!` kernel for distance `d` (in units of `L1 + L2`) and direction `n`.
-            #[inline(always)]
-            fn kernel(&self, d: $t, n: $Vec3, (sin, cos): ($t, $t), turned: bool) -> $Pose {
-                let UnitArm { l1, l2, delta, .. } = self.unit;
-                let (qs, qe, _elbow) = solve_arm(d, n.x, n.y, n.z, l1, l2, delta, cos, sin);
-                // The kernel returns the rotors' reverses, unit up to rounding: their (e23, e31,
-                // e12, scalar) are the quaternions' (x, y, z, w); qe's w is ≥ 0, and the
-                // shoulder's w is made ≥ 0 by flipping every sign bit with w's (no branch, and
-                // not the blend LLVM makes of `if w < 0 { -q }`, which every solve waits for).
-                let flip = qs.scalar.to_bits() & (-0.0 as $t).to_bits();
-                let signed = |c: $t| <$t>::from_bits(c.to_bits() ^ flip);
-                let shoulder = $Quat::from_xyzw(signed(qs.e23), signed(qs.e31), signed(qs.e12), signed(qs.scalar));
-                let shoulder = if turned { canonical(turn().conjugate() * shoulder) } else { shoulder };
-                $Pose { shoulder, elbow: $Quat::from_xyzw(qe.e23, qe.e31, qe.e12, qe.scalar) }
+                pose_of(self.arm.solve_reachable_sin_cos(pw.to_array(), sin_cos))
             }
 
             /// Checks a target as [`Self::solve`] does: finite and within the (tolerant) shell.
             pub(crate) fn check(&self, pw: $Vec3, swivel: $t) -> Result<(), IkError> {
-                if !pw.is_finite() || !swivel.is_finite() {
-                    return Err(IkError::NonFinite);
-                }
-                let distance = self.distance(pw);
-                let (min, max) = self.reach();
-                let slack = Self::TOLERANCE * (self.l1 + self.l2);
-                if !distance.is_finite() || distance > max + slack || distance < min - slack {
-                    return Err(IkError::Unreachable { distance: widen(distance), min: widen(min), max: widen(max) });
-                }
-                Ok(())
+                self.arm.check(pw.to_array(), swivel)
             }
 
             /// The swivel angle (radians, in `(−π, π]`) at which the elbow sits at
@@ -400,11 +249,7 @@ macro_rules! arm_solver {
             /// The sine and cosine of [`Self::swivel_of`] (unit; `(0, 1)` where it is 0 because
             /// the elbow lies on the axis), without the angle.
             pub(crate) fn swivel_sin_cos_of(&self, elbow_pos: $Vec3, wrist_pos: $Vec3) -> ($t, $t) {
-                let scale = self.l1 + self.l2;
-                let (elbow_pos, wrist_pos) = (elbow_pos / scale, wrist_pos / scale);
-                let tiny = $zero_wrist;
-                let wrist = if wrist_pos.length() < tiny { $Vec3::new(0.0, 0.0, tiny) } else { wrist_pos };
-                Self::swivel_sin_cos_towards(wrist.normalize(), elbow_pos)
+                self.arm.swivel_sin_cos_of(elbow_pos.to_array(), wrist_pos.to_array())
             }
 
             /// Like [`Self::solve`], with the swivel that keeps the elbow where `previous` had it:
@@ -436,7 +281,7 @@ macro_rules! arm_solver {
                 let offset = elbow.reject_from_normalized(axis);
                 // The previous hinge bent the forearm away from `axis × hinge`, so the elbow was
                 // on that side: the same half-plane as `offset` where `offset` is not ~0.
-                let side = if offset.length() > 1e-3 * self.l1 {
+                let side = if offset.length() > 1e-3 * self.arm.l1 {
                     offset
                 } else {
                     axis.cross(previous.shoulder * $Vec3::X)
@@ -456,8 +301,8 @@ macro_rules! arm_solver {
             /// # Ok::<(), ik::IkError>(())
             /// ```
             pub fn forward(&self, pose: &$Pose) -> ($Vec3, $Vec3) {
-                let elbow = pose.shoulder * ($Vec3::Z * self.l1);
-                let wrist = elbow + (pose.shoulder * pose.elbow) * ($Vec3::Z * self.l2);
+                let elbow = pose.shoulder * ($Vec3::Z * self.arm.l1);
+                let wrist = elbow + (pose.shoulder * pose.elbow) * ($Vec3::Z * self.arm.l2);
                 (elbow, wrist)
             }
 
@@ -496,10 +341,6 @@ macro_rules! arm_solver {
             type Scalar = $t;
             type Vec3 = $Vec3;
             type Pose = $Pose;
-            const ZERO_WRIST: $t = ZERO_WRIST;
-            const AXIS: $t = AXIS;
-            const MIN_RATIO: $t = $Arm::MIN_RATIO;
-            const SIN_COS_LIMIT: $t = $sin_cos_limit;
             #[inline(always)]
             fn certainly_valid(&self, pw: $Vec3, swivel: $t) -> bool {
                 $Arm::certainly_valid(self, pw, swivel)
@@ -509,7 +350,7 @@ macro_rules! arm_solver {
             }
             #[inline(always)]
             fn unit(&self) -> UnitArm<$t> {
-                self.unit
+                self.arm.unit
             }
             fn padding(&self) -> $Vec3 {
                 let (min, max) = self.reach();
@@ -524,37 +365,12 @@ macro_rules! arm_solver {
             }
         }
 
-        /// A distance as `f64` for [`IkError`], by its shortest decimal form (so an f32 `0.1`
-        /// reads `0.1`, not `0.10000000149011612`).
-        fn widen(x: $t) -> f64 {
-            x.to_string().parse().unwrap_or(x as f64)
-        }
-
         impl $Arm {
-        /// The sine and cosine (unit) of the swivel that puts the elbow towards `side` (any vector
-        /// off the line) about the unit shoulder→wrist direction `axis`; `(0, 1)` for a `side`
-        /// along the line. The angle is measured from the swivel reference rejected from the
-        /// axis, `r − (r·axis) axis`, towards `axis × r`: written out for `r = +Z` (or `+Y`),
-        /// with that vector's length left out, since the normalisation removes it. The reference is
-        /// `+Z`, or `+Y` for an axis on the Z axis (where the plane through the shoulder, the
-        /// wrist and `+Z` collapses): `+Y` is the limit of `+Z` for wrists approaching the axis
-        /// from `−Y`.
-        pub(crate) fn swivel_sin_cos_towards(axis: $Vec3, side: $Vec3) -> ($t, $t) {
-            let along = side.dot(axis);
-            let (sin, cos) = if axis.x.abs().max(axis.y.abs()) <= AXIS {
-                // r = +Y: axis × r = (−axis.z, 0, axis.x).
-                (side.z * axis.x - side.x * axis.z, side.y - axis.y * along)
-            } else {
-                // r = +Z: axis × r = (axis.y, −axis.x, 0).
-                (side.x * axis.y - side.y * axis.x, side.z - axis.z * along)
-            };
-            let length = (sin * sin + cos * cos).sqrt();
-            if length > 0.0 && length.is_finite() {
-                (sin / length, cos / length)
-            } else {
-                (0.0, 1.0)
+            /// The sine and cosine (unit) of the swivel that puts the elbow towards `side`
+            /// about the unit shoulder→wrist direction `axis` (`arm::swivel_sin_cos_towards`).
+            pub(crate) fn swivel_sin_cos_towards(axis: $Vec3, side: $Vec3) -> ($t, $t) {
+                swivel_sin_cos_towards(axis.to_array(), side.to_array())
             }
-        }
         }
 
         /// The paper's Table 1 as one call: solves wrist target `pw`, swivel angle `swivel`
@@ -573,14 +389,12 @@ macro_rules! arm_solver {
 
 mod single {
     use super::*;
-    arm_solver!(Arm, ArmPose, ArmPose7, solve, f32, Vec3, Quat, tolerance: 16.0 * f32::EPSILON, zero_wrist: 1e-7, axis: 1e-12, min_ratio: 1e-4,
-        sin_cos: crate::sin_cos::sin_cos_f32, sin_cos_limit: crate::sin_cos::F32_LIMIT);
+    arm_solver!(Arm, ArmPose, ArmPose7, solve, f32, Vec3, Quat);
 }
 
 mod double {
     use super::*;
-    arm_solver!(DArm, DArmPose, DArmPose7, solve_f64, f64, DVec3, DQuat, tolerance: 16.0 * f64::EPSILON, zero_wrist: 1e-13, axis: 1e-30, min_ratio: 1e-10,
-        sin_cos: crate::sin_cos::sin_cos_f64, sin_cos_limit: crate::sin_cos::F64_LIMIT);
+    arm_solver!(DArm, DArmPose, DArmPose7, solve_f64, f64, DVec3, DQuat);
 }
 
 pub use double::{solve_f64, DArm, DArmPose, DArmPose7};

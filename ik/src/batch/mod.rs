@@ -10,8 +10,9 @@ use core::fmt;
 use cga_core::Scalar;
 use glam::{DVec3, Vec3};
 
+use crate::arm::UnitArm;
 use crate::kernel::solve_arm;
-use crate::solver::UnitArm;
+use crate::precision::Precision;
 use crate::{Arm, ArmPose, DArm, DArmPose, IkError};
 
 #[cfg(target_arch = "x86_64")]
@@ -45,20 +46,11 @@ impl std::error::Error for BatchError {}
 /// them, in `solver.rs`).
 pub(crate) trait BatchArm {
     /// `f32` or `f64`.
-    type Scalar: Copy + Default + Into<f64> + core::ops::Neg<Output = Self::Scalar>;
+    type Scalar: Precision;
     /// `Vec3` or `DVec3`.
     type Vec3: Copy;
     /// `ArmPose` or `DArmPose`.
     type Pose: Copy;
-    /// How close to the shoulder a wrist counts as at it (units of `L1 + L2`).
-    const ZERO_WRIST: Self::Scalar;
-    /// How close to the Z axis a direction counts as on it.
-    const AXIS: Self::Scalar;
-    /// The shortest bone `Arm::new` accepts, relative to the arm's length.
-    const MIN_RATIO: Self::Scalar;
-    /// The largest swivel angle whose sine and cosine the lanes compute (beyond it, the
-    /// scalar solver's library call).
-    const SIN_COS_LIMIT: Self::Scalar;
     /// True when `check` certainly accepts the target (false says nothing).
     fn certainly_valid(&self, pw: Self::Vec3, swivel: Self::Scalar) -> bool;
     /// `solve`'s checks of a target.
@@ -265,7 +257,7 @@ trait Lanes: Scalar {
     /// The lanes into `COUNT` numbers.
     fn store(self, values: &mut [ScalarOf<Self>]);
     /// The sine and cosine of every lane (lanes of magnitude at most
-    /// [`BatchArm::SIN_COS_LIMIT`]).
+    /// [`Precision::SIN_COS_LIMIT`]).
     fn sin_cos(self) -> (Self, Self);
     /// Each lane with its sign bit flipped where `sign`'s lane is negative (`-0` included).
     fn flip_sign_by(self, sign: Self) -> Self;
@@ -331,9 +323,9 @@ fn solve_chunk<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[ScalarO
     // or a swivel beyond the lanes' sine (rare): the chunk is solved lane by lane by `solve`
     // itself, so the lanes need no selects for them.
     if unit.prescale.into() != 1.0
-        || d.any_less(L::Arm::ZERO_WRIST)
-        || x.abs().max(y.abs()).any_at_most(L::Arm::AXIS)
-        || (-swivel.abs()).any_less(-L::Arm::SIN_COS_LIMIT)
+        || d.any_less(ScalarOf::<L>::ZERO_WRIST)
+        || x.abs().max(y.abs()).any_at_most(ScalarOf::<L>::AXIS)
+        || (-swivel.abs()).any_less(-ScalarOf::<L>::SIN_COS_LIMIT)
     {
         return solve_each(arm, targets, swivels, poses);
     }

@@ -13,6 +13,7 @@ use cga_core::Scalar;
 
 use super::{BatchError, Lanes, ScalarOf, MAX_LANES};
 use crate::kernel::solve_arm;
+use crate::precision::Precision;
 use crate::IkError;
 
 /// How many groups of four numbers of a job the lanes read ([`BatchJob::quads`]).
@@ -210,7 +211,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let scale = l1 + l2;
     let inverse_scale = one / scale;
     require(max - inverse_scale);
-    require(l1.min(l2) - constant(<L::Arm as super::BatchArm>::MIN_RATIO.into()) * scale);
+    require(l1.min(l2) - constant(<ScalarOf<L> as Precision>::MIN_RATIO.into()) * scale);
     let (l1_unit, l2_unit) = (l1 * one * inverse_scale, l2 * one * inverse_scale);
     let delta = (l1_unit - l2_unit) * (l1_unit + l2_unit);
 
@@ -251,7 +252,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     require(target_distance - constant(2.0) * tiny);
     let direction = to_target.divide(target_distance);
     require(pole.cross(direction).dot(pole.cross(direction)) - constant(4.0) * parallel * parallel * pole.dot(pole));
-    let axis = constant(2.0 * Into::<f64>::into(<L::Arm as super::BatchArm>::AXIS));
+    let axis = constant(2.0 * Into::<f64>::into(<ScalarOf<L> as Precision>::AXIS));
     require(direction.x.abs().max(direction.y.abs()) - axis);
     let along = pole.dot(direction);
     let sin = pole.x * direction.y - pole.y * direction.x;
@@ -264,7 +265,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let (sin, cos) = if (-twist.abs()).all_nonnegative() {
         (sin, cos)
     } else {
-        require(constant(<L::Arm as super::BatchArm>::SIN_COS_LIMIT.into()) - twist.abs());
+        require(constant(<ScalarOf<L> as Precision>::SIN_COS_LIMIT.into()) - twist.abs());
         let (sin_twist, cos_twist) = twist.sin_cos();
         (sin * cos_twist + cos * sin_twist, cos * cos_twist - sin * sin_twist)
     };
@@ -279,7 +280,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let root = clamped.dot(clamped).sqrt();
     let n = clamped.scale(one / root);
     let d = root * inverse_scale;
-    require(d - constant(2.0 * Into::<f64>::into(<L::Arm as super::BatchArm>::ZERO_WRIST)));
+    require(d - constant(2.0 * Into::<f64>::into(<ScalarOf<L> as Precision>::ZERO_WRIST)));
     require(n.x.abs().max(n.y.abs()) - axis);
     if !common {
         return None;
@@ -394,7 +395,7 @@ fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
         require(constant(1e30) - size);
     }
     // min(L1, L2) ≥ MIN_RATIO (L1 + L2) follows from min ≥ 2 MIN_RATIO max.
-    let ratio: f64 = <L::Arm as super::BatchArm>::MIN_RATIO.into();
+    let ratio: f64 = <ScalarOf<L> as Precision>::MIN_RATIO.into();
     require(upper.min(lower) - constant(4.01 * ratio * ratio) * upper.max(lower));
     let reach = target.sub(s);
     require(constant(1e30) - reach.dot(reach));
