@@ -1,8 +1,10 @@
 //! Many two-bone jobs at a time: [`crate::TwoBoneIk::solve_many`]'s common case on the arm
 //! batch's SIMD lanes, the job's own vector algebra and the `cga!` kernel in one pass.
 //!
-//! A chunk of jobs is read into columns (one lane per job), solved without a branch per job,
-//! and written back. The cases the scalar solve treats apart — a weight below 1, a target at
+//! A chunk of jobs is read into columns (one lane per job: each job's matrix columns are
+//! registers, transposed), solved without a branch per job, and written back. Every chunk is
+//! checked on the lanes first, in a pass of its own, so that nothing is written when a job
+//! fails (`validate` decides wherever the lanes' check is not sure). The cases the scalar solve treats apart — a weight below 1, a target at
 //! the start joint or next to the Z axis, a pole along the target line, a skewed hinge, a
 //! near half turn of the mid joint, an arm that would need prescaling — are not handled on
 //! the lanes: a chunk with one of them is solved job by job by `solve` itself. The conditions
@@ -25,7 +27,7 @@ pub(crate) type Columns<L> = [[L; 4]; QUADS];
 /// (implemented beside them, in `two_bone.rs`).
 pub(crate) trait BatchJob: Copy {
     /// `f32` or `f64`.
-    type Scalar: Copy + Default + Into<f64>;
+    type Scalar: Precision;
     /// The job's correction type.
     type Correction: Copy;
     /// The job's numbers in groups of four, as the lanes read them: the start joint's matrix
@@ -192,9 +194,7 @@ fn canonical<L: Lanes>(q: Q<L>) -> Q<L> {
 fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> Option<([L; 4], [L; 4], L)> {
     let constant = |value: f64| L::from_f64(value);
     let (zero, one) = (constant(0.0), constant(1.0));
-    let max = constant(if core::mem::size_of::<ScalarOf<L>>() == 4 { f32::MAX as f64 } else { f64::MAX });
-    let min_positive =
-        constant(if core::mem::size_of::<ScalarOf<L>>() == 4 { f32::MIN_POSITIVE as f64 } else { f64::MIN_POSITIVE });
+    let (max, min_positive) = (constant(ScalarOf::<L>::MAX.into()), constant(ScalarOf::<L>::MIN_POSITIVE.into()));
     // Every condition of the common path is a number that must be ≥ 0 in every lane (NaN is not).
     let mut common = true;
     let mut require = |value: L| common &= value.all_nonnegative();
@@ -211,7 +211,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let scale = l1 + l2;
     let inverse_scale = one / scale;
     require(max - inverse_scale);
-    require(l1.min(l2) - constant(<ScalarOf<L> as Precision>::MIN_RATIO.into()) * scale);
+    require(l1.min(l2) - constant(ScalarOf::<L>::MIN_RATIO.into()) * scale);
     let (l1_unit, l2_unit) = (l1 * one * inverse_scale, l2 * one * inverse_scale);
     let delta = (l1_unit - l2_unit) * (l1_unit + l2_unit);
 
@@ -252,7 +252,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     require(target_distance - constant(2.0) * tiny);
     let direction = to_target.divide(target_distance);
     require(pole.cross(direction).dot(pole.cross(direction)) - constant(4.0) * parallel * parallel * pole.dot(pole));
-    let axis = constant(2.0 * Into::<f64>::into(<ScalarOf<L> as Precision>::AXIS));
+    let axis = constant(2.0 * Into::<f64>::into(ScalarOf::<L>::AXIS));
     require(direction.x.abs().max(direction.y.abs()) - axis);
     let along = pole.dot(direction);
     let sin = pole.x * direction.y - pole.y * direction.x;
@@ -265,7 +265,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let (sin, cos) = if (-twist.abs()).all_nonnegative() {
         (sin, cos)
     } else {
-        require(constant(<ScalarOf<L> as Precision>::SIN_COS_LIMIT.into()) - twist.abs());
+        require(constant(ScalarOf::<L>::SIN_COS_LIMIT.into()) - twist.abs());
         let (sin_twist, cos_twist) = twist.sin_cos();
         (sin * cos_twist + cos * sin_twist, cos * cos_twist - sin * sin_twist)
     };
@@ -280,7 +280,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let root = clamped.dot(clamped).sqrt();
     let n = clamped.scale(one / root);
     let d = root * inverse_scale;
-    require(d - constant(2.0 * Into::<f64>::into(<ScalarOf<L> as Precision>::ZERO_WRIST)));
+    require(d - constant(2.0 * Into::<f64>::into(ScalarOf::<L>::ZERO_WRIST)));
     require(n.x.abs().max(n.y.abs()) - axis);
     if !common {
         return None;
@@ -395,7 +395,7 @@ fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
         require(constant(1e30) - size);
     }
     // min(L1, L2) ≥ MIN_RATIO (L1 + L2) follows from min ≥ 2 MIN_RATIO max.
-    let ratio: f64 = <ScalarOf<L> as Precision>::MIN_RATIO.into();
+    let ratio: f64 = ScalarOf::<L>::MIN_RATIO.into();
     require(upper.min(lower) - constant(4.01 * ratio * ratio) * upper.max(lower));
     let reach = target.sub(s);
     require(constant(1e30) - reach.dot(reach));
