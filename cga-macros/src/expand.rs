@@ -564,7 +564,7 @@ impl<'a> Expander<'a> {
         if null.values().all(|p| p.len() < 2) {
             return value;
         }
-        let (mut found, mut through_norms) = (Vec::new(), Vec::new());
+        let (mut found, mut through_norms, mut parts) = (Vec::new(), Vec::new(), Vec::new());
         let mut numbered = Vec::new();
         for (blade, p) in null {
             let replaced = self.with_known_sums(p.clone());
@@ -573,12 +573,18 @@ impl<'a> Expander<'a> {
                     if single.len() <= 1 && replaced == p { &mut found } else { &mut through_norms }.push(blade.name());
                     numbered.push((blade, single));
                 }
-                None => {
-                    if replaced != p {
-                        through_norms.push(blade.name());
+                None => match self.shorter_named_part(&replaced) {
+                    Some(shorter) => {
+                        parts.push(blade.name());
+                        numbered.push((blade, shorter));
                     }
-                    numbered.push((blade, replaced));
-                }
+                    None => {
+                        if replaced != p {
+                            through_norms.push(blade.name());
+                        }
+                        numbered.push((blade, replaced));
+                    }
+                },
             }
         }
         if !found.is_empty() {
@@ -593,7 +599,38 @@ impl<'a> Expander<'a> {
                 through_norms.join(" ")
             ));
         }
+        if !parts.is_empty() {
+            self.choices.push(format!(
+                "`{name}`: in the {} coefficient(s), the terms in named values found equal to a shorter form (value numbering of a part)",
+                parts.join(" ")
+            ));
+        }
         blade::from_null_basis(numbered)
+    }
+
+    /// `p` with the part of it in named values replaced by a shorter equal form, where the
+    /// whole has none: a sum's terms in an elbow's named coordinates, `p_e·w`, are the law of
+    /// cosines' `½(|w|² + L1² − L2²)` — the elbow lies on the sphere about the wrist it was cut
+    /// from — while the sum also holds `−L1²`, which keeps the whole from being one term.
+    fn shorter_named_part(&mut self, p: &Polynomial) -> Option<Polynomial> {
+        if !self.refining() {
+            return None;
+        }
+        // (A named value's power: its reciprocal, a division, is a factor of every term.)
+        let named = |m: &Monomial| m.iter().any(|&(a, e)| e > 0 && matches!(self.atoms.definition(a), Atom::Cut(_)));
+        let part = p
+            .terms()
+            .filter(|(m, _)| named(m))
+            .fold(Polynomial::zero(), |sum, (m, c)| sum.add(&Polynomial::term(m.clone(), c)));
+        if part.len() < 2 || part.len() == p.len() {
+            return None;
+        }
+        // Without the factor its terms share (`1/(L1·L2)`), which value numbering's single
+        // terms do not reach.
+        let (common, rest) = part.split_common_monomial();
+        let shorter = self.shorter_equal(&rest, false)?;
+        let shorter = shorter.mul(&Polynomial::term(common, Rational::ONE), &self.atoms);
+        Some(p.sub(&part).add(&shorter))
     }
 
     /// A named null vector's nullness as a fact: where a `let`'s value is null (proved by

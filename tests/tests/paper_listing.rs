@@ -81,14 +81,15 @@ fn the_listing_agrees_with_the_dense_reference() {
 /// the roots, 107 / 42 before a sum's multiples by inputs were named as multiples of its
 /// name, 105 / 7 div before `x / |x|` became a sign, 102 / 40 before values were numbered
 /// against earlier norms, 94 / 6 div before a product of calls was named and a product
-/// divided once, 93 before names lost their rational content): a bound that may only go
+/// divided once, 93 before names lost their rational content, 92 before a part of a sum was
+/// numbered on its own — the elbow's `p_e·w` as the law of cosines): a bound that may only go
 /// down (issue 10's target is Maple's 82 mul / 42 add / 5 div / 7 sqrt, the goal the
 /// hand-tuned block's 65 / 27 / 4 / 4).
 #[test]
 fn the_listing_costs_no_more_than_today() {
     let ops = PAPER_LISTING.operations;
     println!("{ops}");
-    assert!(ops.multiplications <= 92 && ops.additions <= 36, "{ops}");
+    assert!(ops.multiplications <= 89 && ops.additions <= 34, "{ops}");
     assert!(ops.divisions <= 5 && ops.square_roots <= 8, "{ops}");
 }
 
@@ -136,7 +137,8 @@ fn the_expansion_is_as_accurate_as_step_by_step_evaluation_in_f32() {
 }
 
 /// Issue 10's transparency: the expansion reports what the optimiser chose, the norm
-/// numbering (the turned swivel plane's norm is the plane's) and the best of three among them.
+/// numbering (the turned swivel plane's norm is the plane's), the numbering of a sum's part
+/// and the best of three among them.
 #[test]
 fn the_listing_reports_what_the_optimiser_chose() {
     let choices = PAPER_LISTING.choices;
@@ -146,6 +148,12 @@ fn the_listing_reports_what_the_optimiser_chose() {
         "{choices}"
     );
     assert!(choices.contains("`norm_einf_pp`: the scalar coefficient(s) found equal to a shorter form"), "{choices}");
+    // c4's terms in the elbow's named coordinates, p_e·w, numbered on their own (the law of
+    // cosines), apart from the −L1² that keeps the whole from being one term.
+    assert!(
+        choices.contains("`c4`: in the scalar coefficient(s), the terms in named values found equal to a shorter form"),
+        "{choices}"
+    );
     // Which variant of the best of three is kept, with the three costs.
     let kept = choices.lines().find(|line| line.contains("kept:")).unwrap_or_default();
     assert!(kept.starts_with("the refinements") && kept.contains("216 without"), "{choices}");
