@@ -106,17 +106,25 @@ fn canonical<T: Precision>(q: [T; 4]) -> [T; 4] {
     }
 }
 
+/// `Arm::new`'s checks of the lengths, without building the arm: both finite and positive
+/// ([`IkError::InvalidLength`]), neither shorter than `MIN_RATIO` of their sum
+/// ([`IkError::DegenerateArm`]).
+pub(crate) fn check_lengths<T: Precision>(l1: T, l2: T) -> Result<(), IkError> {
+    let valid = |l: T| l.is_finite() && l > T::from_f64(0.0);
+    if !(valid(l1) && valid(l2) && (l1 + l2).is_finite()) {
+        Err(IkError::InvalidLength)
+    } else if l1.min(l2) < T::MIN_RATIO * (l1 + l2) {
+        Err(IkError::DegenerateArm)
+    } else {
+        Ok(())
+    }
+}
+
 impl<T: Precision> ArmOf<T> {
     /// See `Arm::new`.
     pub(crate) fn new(l1: T, l2: T) -> Result<Self, IkError> {
-        let valid = |l: T| l.is_finite() && l > T::from_f64(0.0);
-        if !(valid(l1) && valid(l2) && (l1 + l2).is_finite()) {
-            Err(IkError::InvalidLength)
-        } else if l1.min(l2) < T::MIN_RATIO * (l1 + l2) {
-            Err(IkError::DegenerateArm)
-        } else {
-            Ok(ArmOf { l1, l2, unit: UnitArm::new(l1, l2) })
-        }
+        check_lengths(l1, l2)?;
+        Ok(ArmOf { l1, l2, unit: UnitArm::new(l1, l2) })
     }
 
     /// `(|L1 − L2|, L1 + L2)`.

@@ -147,7 +147,7 @@ macro_rules! two_bone {
                 let e = self.end.w_axis.truncate();
                 let (upper, lower) = (m - s, e - m);
                 let (l1, l2) = (upper.length(), lower.length());
-                let arm = $Arm::new(l1, l2).map_err(|e| if e == IkError::InvalidLength { IkError::DegenerateBone } else { e })?;
+                let arm = $Arm::new(l1, l2).map_err(bone_error)?;
                 let scale = l1 + l2;
 
                 // The target, softened (ozz's curve), in start-relative model coordinates.
@@ -380,13 +380,8 @@ macro_rules! two_bone {
                 // Everything the solve reads is checked here, so a job that passes cannot fail
                 // later (`solve_many` writes nothing on an error): bone lengths that overflow,
                 // a mid joint whose matrix turns the hinge axis into 0, a target that far away.
-                if l1 == 0.0 || l2 == 0.0 || !(l1 + l2).is_finite() {
-                    return Err(IkError::DegenerateBone);
-                }
-                // What the solve's arm rejects (a bone too short beside the other).
-                if l1.min(l2) < $Arm::MIN_RATIO * (l1 + l2) {
-                    return Err(IkError::DegenerateArm);
-                }
+                // The solve's arm's own checks (a bone of length 0, or too short beside the other).
+                crate::arm::check_lengths(l1, l2).map_err(bone_error)?;
                 let hinge = self.mid.transform_vector3(self.mid_axis);
                 if !hinge.is_finite() || hinge.length() == 0.0 || !hinge.length().is_finite() {
                     return Err(IkError::DegenerateBone);
@@ -443,6 +438,16 @@ macro_rules! two_bone {
                 $Quat::from_xyzw(v.x, v.y, v.z, 1.0 + cos).normalize()
             } else {
                 $Quat::from_axis_angle(axis, sin.atan2(cos))
+            }
+        }
+
+        /// An arm's error for a chain's bones: a length that is not positive and finite is a
+        /// degenerate bone.
+        fn bone_error(error: IkError) -> IkError {
+            if error == IkError::InvalidLength {
+                IkError::DegenerateBone
+            } else {
+                error
             }
         }
 

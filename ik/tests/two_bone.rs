@@ -399,6 +399,13 @@ fn solve_many_is_solve_per_job_and_reports_the_first_bad_one() {
     let error = TwoBoneIk::solve_many(&late, &mut untouched).unwrap_err();
     assert_eq!((error.index, error.error), (18, IkError::DegenerateBone));
     assert!(untouched.iter().all(|c| c.start.is_nan()));
+    // A bone too short beside the other, which the solve's arm rejects, in the second chunk.
+    let mut short = jobs.clone();
+    short[17].end.w_axis = short[17].mid.w_axis + glam::Vec4::new(1e-6, 0.0, 0.0, 0.0);
+    assert_eq!(short[17].solve(), Err(IkError::DegenerateArm));
+    let error = TwoBoneIk::solve_many(&short, &mut untouched).unwrap_err();
+    assert_eq!((error.index, error.error), (17, IkError::DegenerateArm));
+    assert!(untouched.iter().all(|c| c.start.is_nan()));
 }
 
 #[test]

@@ -54,6 +54,40 @@ fn column<T: Copy>(columns: &Columns<T>, k: usize) -> T {
     columns[k / 4][k % 4]
 }
 
+/// A chunk's jobs read from their columns (the layout of [`BatchJob::quads`]).
+struct JobLanes<T> {
+    start: M3<T>,
+    s: V3<T>,
+    mid: M3<T>,
+    m: V3<T>,
+    e: V3<T>,
+    target: V3<T>,
+    pole: V3<T>,
+    mid_axis: V3<T>,
+    twist: T,
+    soften: T,
+    weight: T,
+}
+
+impl<T: Scalar> JobLanes<T> {
+    #[inline(always)]
+    fn at(c: &Columns<T>) -> Self {
+        JobLanes {
+            start: M3::at(c, 0),
+            s: V3::at(c, 12),
+            mid: M3::at(c, 16),
+            m: V3::at(c, 28),
+            e: V3::at(c, 32),
+            target: V3::at(c, 36),
+            pole: V3::at(c, 39),
+            mid_axis: V3::at(c, 42),
+            twist: column(c, 45),
+            soften: column(c, 46),
+            weight: column(c, 47),
+        }
+    }
+}
+
 /// A 3-vector of lanes.
 #[derive(Clone, Copy)]
 struct V3<T> {
@@ -199,20 +233,17 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let mut common = true;
     let mut require = |value: L| common &= value.all_nonnegative();
 
-    // The columns of `BatchJob::quads`.
-    let (start, s, mid, m, e) = (M3::at(c, 0), V3::at(c, 12), M3::at(c, 16), V3::at(c, 28), V3::at(c, 32));
-    let (target, pole, mid_axis) = (V3::at(c, 36), V3::at(c, 39), V3::at(c, 42));
-    let (twist, soften, weight) = (column(c, 45), column(c, 46), column(c, 47));
+    let JobLanes { start, s, mid, m, e, target, pole, mid_axis, twist, soften, weight } = JobLanes::at(c);
     require(weight - one);
 
-    // The arm: its lengths in units of L1 + L2, as `Arm::new` computes them (unprescaled).
+    // The arm: its lengths in units of L1 + L2, as `Arm::new` computes them (unprescaled; the
+    // checks passed, so neither bone is too short beside the other).
     let (upper, lower) = (m.sub(s), e.sub(m));
     let (l1, l2) = (upper.length(), lower.length());
     let scale = l1 + l2;
     let inverse_scale = one / scale;
     require(max - inverse_scale);
-    require(l1.min(l2) - constant(ScalarOf::<L>::MIN_RATIO.into()) * scale);
-    let (l1_unit, l2_unit) = (l1 * one * inverse_scale, l2 * one * inverse_scale);
+    let (l1_unit, l2_unit) = (l1 * inverse_scale, l2 * inverse_scale);
     let delta = (l1_unit - l2_unit) * (l1_unit + l2_unit);
 
     // The target, softened (skipped for a chunk without softening: soften ≥ 1 everywhere).
@@ -292,7 +323,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let a = upper.neg();
     let (cos_current, sin_current) = (a.dot(lower), hinge.dot(a.cross(lower)));
     let norm = (cos_current * cos_current + sin_current * sin_current).sqrt();
-    let mut common = norm.all_nonnegative() && (norm - min_positive).all_nonnegative();
+    let mut common = (norm - min_positive).all_nonnegative();
     let (cos_current, sin_current) = (cos_current / norm, sin_current / norm);
     let (x, w) = (qe.e23, qe.scalar);
     let (cos_solved, sin_solved) = (x * x - w * w, constant(2.0) * w * x);
@@ -381,8 +412,7 @@ fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
     let sum = c.iter().flatten().fold(constant(0.0), |sum, &x| sum + x);
     let mut valid = (-(sum * constant(0.0)).abs()).all_nonnegative();
     let mut require = |value: L| valid &= value.all_nonnegative();
-    let (start, s, mid, m, e) = (M3::at(c, 0), V3::at(c, 12), M3::at(c, 16), V3::at(c, 28), V3::at(c, 32));
-    let (target, mid_axis) = (V3::at(c, 36), V3::at(c, 42));
+    let JobLanes { start, s, mid, m, e, target, mid_axis, .. } = JobLanes::at(c);
     // |mid_axis| within 1e-3 of 1: its square within [0.998001, 1.002001], less a margin.
     let axis = mid_axis.dot(mid_axis);
     require(axis - constant(0.9981));
