@@ -36,7 +36,7 @@ fn type_tokens(ty: &NamedType) -> TokenStream {
 
 /// Generates the scalar code for an expansion.
 pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
-    let Optimised { nodes, outputs, reachable, uses, operations } = optimised;
+    let Optimised { nodes, outputs, reachable, uses, operations, choices } = optimised;
     let params: Vec<&Input> = expansion.inputs.iter().collect();
     let mut names: HashMap<NodeId, TokenStream> = HashMap::new();
     // Inlined nodes without their parentheses, for output fields.
@@ -159,7 +159,8 @@ pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
         }
         cga_block(#(#arguments),*)
     }};
-    Emitted { tokens, choices: expansion.choices.join("\n"), source: source.join("\n"), operations }
+    let choices = expansion.choices.iter().chain(&choices).cloned().collect::<Vec<_>>().join("\n");
+    Emitted { tokens, choices, source: source.join("\n"), operations }
 }
 
 /// Renders generated tokens the way rustfmt would write a simple expression: `T::sqrt(t0)`,

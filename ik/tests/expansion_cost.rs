@@ -7,7 +7,7 @@ fn the_solver_block_costs_no_more_than_today() {
     // 42 add, 5 div, 7 sqrt, one sin/cos pair. Today's bounds are below every one of them.
     let ops = ik::EXPANSION.operations;
     println!("{}", ops);
-    assert!(ops.multiplications <= 65, "{ops}");
+    assert!(ops.multiplications <= 58, "{ops}");
     assert!(ops.additions <= 27, "{ops}");
     assert!(ops.divisions <= 4, "{ops}");
     assert!(ops.square_roots <= 4, "{ops}");

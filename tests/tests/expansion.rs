@@ -82,6 +82,25 @@ fn sums_sharing_a_factor_are_factored() {
 }
 
 #[test]
+fn factors_shared_by_products_are_multiplied_once() {
+    // a y z, b y z and c y z: y·z once, then three products: four multiplications, not
+    // the six (or five, where a product's first two factors happen to be y·z) of one by one.
+    let products = cga_expansion! {
+        let v: Vector = (a * y * z) * e1 + (z * b * y) * e2 + (y * c * z) * e3;
+        v
+    };
+    assert_eq!(products.operations.multiplications, 4, "{}", products.source);
+    assert!(products.choices.contains("4 multiplications instead of"), "{}", products.choices);
+    // The same values.
+    let (a, b, c, y, z) = (1.5f64, -2.0, 0.25, 3.0, -0.5);
+    let v: cga_core::Vector<f64> = cga! {
+        let v: Vector = (a * y * z) * e1 + (z * b * y) * e2 + (y * c * z) * e3;
+        v
+    };
+    assert_eq!((v.e1, v.e2, v.e3), (a * (y * z), b * (y * z), c * (y * z)));
+}
+
+#[test]
 fn a_rotor_sandwich_costs_the_whole_angle_not_products_of_half_angles() {
     // cos²(a/2) − sin²(a/2) = cos a and 2 sin(a/2) cos(a/2) = sin a, found by the macro.
     let turn = cga_expansion! {
