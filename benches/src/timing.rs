@@ -23,7 +23,11 @@ pub trait Visitor<V, S, P> {
 }
 
 /// A one-target solver as a whole-slice one: every pose is written to memory, and each input
-/// goes through `black_box` (so nothing about the inputs is known to the optimiser).
+/// is loaded from its slice, as a user's loop loads it ([`run`] hands the slices through
+/// `black_box`, so nothing about their contents is known to the optimiser). Not each value
+/// through `black_box`: that copies it to the stack first, and where LLVM then reads the copy
+/// at another width (a `Vec3`'s y and z as one 8-byte load), the failed store forwarding
+/// stalls every solve (the paper's listing in f64: 81 ns with it, 27 without, the same code).
 ///
 /// ```
 /// let mut solve_all = benches::timing::per_target(|t: f32, s: f32| t + s);
@@ -35,7 +39,7 @@ pub trait Visitor<V, S, P> {
 pub fn per_target<V: Copy, S: Copy, P>(solve: impl Fn(V, S) -> P) -> impl FnMut(&[V], &[S], &mut [P]) {
     move |targets, swivels, poses| {
         for ((pose, &target), &swivel) in poses.iter_mut().zip(targets).zip(swivels) {
-            *pose = solve(black_box(target), black_box(swivel));
+            *pose = solve(target, swivel);
         }
     }
 }
