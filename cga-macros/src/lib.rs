@@ -9,15 +9,20 @@
 //!   (syn, spans kept)  (outputs as sparse        (one hash-consed     (let-bound scalar Rust,
 //!                       multivectors of exact     graph of factored     its source text and
 //!                       polynomials, the lets'    coefficients, 1/t     operation count)
-//!                       sums named and reduced    from 1/√t; the
-//!                       through the names; every  operations counted)
-//!                       check on the way: `infer`)
+//!                       sums named and reduced    from 1/√t, roots'
+//!                       through the names; every  quotients as one
+//!                       check on the way:         root, products'
+//!                       `infer`)                  shared factors
+//!                                                 once; operations
+//!                                                 counted)
 //! ```
 //!
 //! The symbolic half of the optimiser works while expanding, because its facts are made
 //! there: `expand` names a `let`'s sums, cancels named divisors, numbers values modulo the
 //! algebra (`identity::simpler_equal`, against earlier values' norms too) and learns a named
-//! null vector's fact; `optimise` builds and factors the graph of what remains. Where the
+//! null vector's fact; `optimise` builds and factors the graph of what remains, with a
+//! root's quotients by other roots as one root where that is cheaper, and re-associates
+//! its products so that factors several of them share are multiplied once. Where the
 //! refinements that do not always pay changed anything (norm numbering, a sum's multiples
 //! named through its name, products as one number), the block is expanded again without
 //! them, and with names' rational content taken out, and the cheapest graph kept.

@@ -613,7 +613,7 @@ fn multiply_monomials(a: &Monomial, b: &Monomial) -> Monomial {
 }
 
 /// The atom table: interned definitions and the square facts of each atom.
-#[derive(Default)]
+#[derive(Clone, Default)]
 pub struct Atoms {
     definitions: Vec<Atom>,
     index: HashMap<Atom, AtomId>,

@@ -101,6 +101,29 @@ fn factors_shared_by_products_are_multiplied_once() {
 }
 
 #[test]
+fn a_root_divided_by_a_root_is_one_root() {
+    // (x/n)·√a and (y/n)·√b with n = √(x² + y²): 1/(x² + y²) once, then √(a/(x² + y²)) and
+    // √(b/(x² + y²)): two roots and one division instead of three roots and a division.
+    let quotients = cga_expansion! {
+        let n = sqrt(x * x + y * y);
+        let v: Vector = (x / n) * sqrt(a) * e1 + (y / n) * sqrt(b) * e2;
+        v
+    };
+    let ops = quotients.operations;
+    assert_eq!((ops.square_roots, ops.divisions), (2, 1), "{}", quotients.source);
+    assert!(quotients.choices.contains("2 square roots instead of 3"), "{}", quotients.choices);
+    // The same values, to rounding.
+    let (x, y, a, b) = (3.0f64, -4.0, 0.7, 2.5);
+    let v: cga_core::Vector<f64> = cga! {
+        let n = sqrt(x * x + y * y);
+        let v: Vector = (x / n) * sqrt(a) * e1 + (y / n) * sqrt(b) * e2;
+        v
+    };
+    let n = (x * x + y * y).sqrt();
+    assert!((v.e1 - x / n * a.sqrt()).abs() < 1e-15 && (v.e2 - y / n * b.sqrt()).abs() < 1e-15, "{v:?}");
+}
+
+#[test]
 fn a_rotor_sandwich_costs_the_whole_angle_not_products_of_half_angles() {
     // cos²(a/2) − sin²(a/2) = cos a and 2 sin(a/2) cos(a/2) = sin a, found by the macro.
     let turn = cga_expansion! {
