@@ -14,6 +14,7 @@ use crate::errors::Errors;
 use crate::functions::{self, Builtin, ScalarFunction};
 use crate::identity;
 use crate::infer;
+use crate::origin;
 use crate::parse::{BinaryOp, Block, Expr, ExprKind, Helper, Let};
 use crate::polynomial::{Atom, AtomId, Atoms, Monomial, Polynomial, Rational};
 use crate::types::{self, NamedType};
@@ -101,6 +102,17 @@ struct Expander<'a> {
     known_sums: Vec<(Polynomial, Polynomial)>,
     /// The `let` being evaluated (for the choices reported).
     current_let: String,
+    origin: Origin,
+}
+
+/// Where the block's coordinates are measured from (`crate::origin`).
+enum Origin {
+    /// The Rust inputs' origin.
+    Absolute,
+    /// From the first point, once one is made.
+    Pending,
+    /// From this point.
+    At(Vec<Polynomial>),
 }
 
 /// `up(x) = x + ½|x|² einf + e0`.
@@ -156,8 +168,12 @@ pub enum Refinements {
 /// product divides once (and with [`Refinements::WithContent`], names lose their rational
 /// content). Also says whether a refinement changed
 /// anything: they usually make the code cheaper, not always, so the pipeline compares.
-pub fn expand(block: &Block, refinements: Refinements) -> Result<(Expansion, bool), syn::Error> {
+///
+/// With `local_origin`, the block's points are taken relative to its first point and its values
+/// moved back at the end (`crate::origin`; only for blocks `origin::eligible` accepts).
+pub fn expand(block: &Block, refinements: Refinements, local_origin: bool) -> Result<(Expansion, bool), syn::Error> {
     let mut expander = Expander {
+        origin: if local_origin { Origin::Pending } else { Origin::Absolute },
         atoms: Atoms::default(),
         inputs: Vec::new(),
         input_index: HashMap::new(),
@@ -368,6 +384,20 @@ impl<'a> Expander<'a> {
             _ => None,
         };
         let result = self.evaluate(value)?;
+        let result = match (&self.origin, declared) {
+            (Origin::At(origin), declared) => {
+                let result = origin::moved_back(&result, origin, &self.atoms);
+                // Moved back, a value fits its type again (the block's expansion from the
+                // Rust origin checked it); checked all the same, so that a type only the
+                // translated value fits is an error and that expansion is used.
+                if let Some(Err(message)) = declared.map(|ty| infer::check_fits(ty, &result, &self.atoms)) {
+                    self.errors.spanned(&value.tokens, message);
+                    return None;
+                }
+                result
+            }
+            _ => result,
+        };
         let ty = match declared.or_else(|| infer::narrowest(&result, &self.atoms)) {
             Some(ty) => ty,
             None => {
@@ -974,6 +1004,23 @@ impl<'a> Expander<'a> {
                         return None;
                     }
                     (0..3).map(|i| x.coefficient(1 << i)).collect()
+                };
+                let coordinates = match &self.origin {
+                    Origin::Absolute => coordinates,
+                    Origin::Pending => {
+                        self.origin = Origin::At(coordinates);
+                        vec![Polynomial::zero(); 3]
+                    }
+                    // Each difference named: expanded, the polynomials would be the raw
+                    // coordinates' again (the same function, the same canonical form).
+                    Origin::At(origin) => {
+                        let differences: Vec<Polynomial> =
+                            coordinates.iter().zip(origin).map(|(c, o)| c.sub(o)).collect();
+                        differences
+                            .into_iter()
+                            .map(|d| if d.len() < 2 { d } else { Polynomial::atom(self.atoms.intern(Atom::Cut(d))) })
+                            .collect()
+                    }
                 };
                 up(&coordinates, &self.atoms)
             }

@@ -25,11 +25,15 @@
 //! its products so that factors several of them share are multiplied once. Where the
 //! refinements that do not always pay changed anything (norm numbering, a sum's multiples
 //! named through its name, products as one number), the block is expanded again without
-//! them, and with names' rational content taken out, and the cheapest graph kept.
+//! them, and with names' rational content taken out, and the cheapest graph kept. A block
+//! that reads only points' coordinates through translation-covariant operations
+//! (`origin::eligible`) is also run with its first point as the origin and its values moved
+//! back, and that code kept where it costs at most a quarter more (`origin`).
 //!
 //! Before the stages, `modules` hands a block that says `use name;` to the `cga_module!`'s
 //! macro, which pastes its helpers in and hands it back. Beside the stages: `errors` (every
-//! error of a block, collected with its span), `identity`
+//! error of a block, collected with its span), `origin` (the local origin's soundness rule
+//! and translator), `identity`
 //! (zero tests and value numbering through named values, by evaluation in a prime field),
 //! `functions` (the one table of built-in functions), `infer` (blade sets and the typed-let
 //! checks `expand` calls), and the algebra beneath: `polynomial` (exact symbolic
@@ -47,6 +51,7 @@ mod identity;
 mod infer;
 mod modules;
 mod optimise;
+mod origin;
 mod parse;
 mod polynomial;
 mod types;
@@ -58,18 +63,42 @@ use quote::quote;
 /// Runs the pipeline; any input becomes code or `compile_error!`, never a panic.
 fn pipeline(input: TokenStream) -> Result<emit::Emitted, syn::Error> {
     let block = parse::parse_block(input)?;
-    let (expansion, refined) = expand::expand(&block, Refinements::On)?;
+    let (expansion, graph) = best_expansion(&block, false)?;
+    if origin::eligible(&block) {
+        // From the first point (its own errors, a type only the translated values fit, leave
+        // the expansion from the Rust origin in place). Kept where it costs at most a quarter
+        // more: its digits are worth that (the raw coordinates' terms cancel where points are
+        // far from the origin and close to each other).
+        if let Ok((mut translated, translated_graph)) = best_expansion(&block, true) {
+            let (cost, absolute) = (translated_graph.operations.cost(), graph.operations.cost());
+            if 4 * cost <= 5 * absolute {
+                translated.choices.push(format!(
+                    "the points measured from the first one (differences named), the values moved back by its translator: {cost} operations (a division or call as four) against {absolute} from the Rust origin"
+                ));
+                return Ok(emit::emit(&translated, translated_graph));
+            }
+        }
+    }
+    Ok(emit::emit(&expansion, graph))
+}
+
+/// The block expanded and optimised, the cheapest of the refinements' variants.
+fn best_expansion(
+    block: &parse::Block,
+    local_origin: bool,
+) -> Result<(expand::Expansion, optimise::Optimised), syn::Error> {
+    let (expansion, refined) = expand::expand(block, Refinements::On, local_origin)?;
     let graph = optimise::optimise(&expansion);
     // The refinements (values numbered against earlier norms, a sum's multiples named through
     // its name, products as one number; a named sum's rational content out of the name)
     // usually pay, not always: where one changed anything, the block is also expanded
     // without them and with the content out, and the cheapest code kept.
     if !refined {
-        return Ok(emit::emit(&expansion, graph));
+        return Ok((expansion, graph));
     }
     let mut candidates = vec![(Refinements::On, expansion, graph)];
     for variant in [Refinements::Off, Refinements::WithContent] {
-        let (expansion, _) = expand::expand(&block, variant)?;
+        let (expansion, _) = expand::expand(block, variant, local_origin)?;
         let graph = optimise::optimise(&expansion);
         candidates.push((variant, expansion, graph));
     }
@@ -88,7 +117,7 @@ fn pipeline(input: TokenStream) -> Result<emit::Emitted, syn::Error> {
             costs[best], costs[0], costs[1], costs[2]
         ));
     }
-    Ok(emit::emit(&expansion, graph))
+    Ok((expansion, graph))
 }
 
 /// The pipeline behind a panic guard: an internal bug still becomes a compile error.

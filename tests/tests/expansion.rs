@@ -124,6 +124,45 @@ fn a_root_divided_by_a_root_is_one_root() {
 }
 
 #[test]
+fn points_are_measured_from_the_first_one() {
+    // −½|b − a|² from the first point: the differences named, three squares; from the Rust
+    // origin the squares of the raw coordinates cancel.
+    let distance = cga_expansion! {
+        let a = up(ax, ay, az);
+        let b = up(bx, by, bz);
+        scalar(a | b)
+    };
+    assert!(distance.choices.contains("the points measured from the first one"), "{}", distance.choices);
+    assert_eq!(distance.operations.multiplications, 4, "{}", distance.source);
+    // Points 10⁸ from the origin and 1 apart: exact, where the raw coordinates' terms
+    // (10¹⁶) would leave nothing of the 1.
+    let (ax, ay, az, bx, by, bz) = (1e8f64, 2e8, -3e8, 1e8 + 1.0, 2e8, -3e8);
+    let d: f64 = cga! {
+        let a = up(ax, ay, az);
+        let b = up(bx, by, bz);
+        scalar(a | b)
+    };
+    assert_eq!(d, -0.5);
+    // A point moved back keeps its type: the centre of the circle through three points.
+    let (cx, cy, cz) = (1e8f64 + 1.0, 2e8 + 1.0, -3e8);
+    let centre: cga_core::Point<f64> = cga! {
+        let circle = up(ax, ay, az) ^ up(bx, by, bz) ^ up(cx, cy, cz);
+        let centre = grade(circle * einf * circle, 1);
+        let centre: Point = -centre / scalar(centre | einf);
+        centre
+    };
+    assert_eq!((centre.x - 1e8, centre.y - 2e8, centre.z + 3e8), (0.5, 0.5, 0.0), "{centre:?}");
+    // A block with a blade that translations move (`e1`) stays in the Rust origin's
+    // coordinates.
+    let fixed = cga_expansion! {
+        let a = up(ax, ay, az);
+        let b = up(bx, by, bz);
+        scalar(a | b) + scalar(a | e1)
+    };
+    assert!(!fixed.choices.contains("measured from"), "{}", fixed.choices);
+}
+
+#[test]
 fn a_rotor_sandwich_costs_the_whole_angle_not_products_of_half_angles() {
     // cos²(a/2) − sin²(a/2) = cos a and 2 sin(a/2) cos(a/2) = sin a, found by the macro.
     let turn = cga_expansion! {
