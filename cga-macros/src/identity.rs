@@ -7,27 +7,26 @@
 //! definition. Expanding the definitions back is what the names avoid, so the test evaluates
 //! instead: each Rust input gets a pseudo-random value in the field of the prime
 //! `q = 2⁶¹ − 1`, each temporary its definition's value, a square root (`sqrt`, or an input
-//! declared of a given length by `unit`) a root of its radicand's value in the field, of a
-//! random sign (points where the radicand is not a square are skipped), a sine and cosine a
+//! declared of a given length by `unit`) a root of its radicand's value in the field, of
+//! either sign (points where a radicand is not a square are skipped), a sine and cosine a
 //! point of the unit circle (a whole angle's from its half, where both occur), and every
 //! other atom (`abs`, `signum`, `max`, `select`, …) a value of its own, free. A coefficient
-//! that vanishes at [`POINTS`] such points — [`ROOTED_POINTS`] where a root's sign was chosen
-//! — is taken as 0.
+//! that vanishes at [`POINTS`] such points, at each for every combination of the signs of the
+//! `k ≤ MAX_ROOTS` square roots it meets (`2^k` evaluations), is taken as 0.
 //!
 //! Soundness: the free atoms make this conservative — a polynomial that is 0 in them as free
 //! variables is 0 for whatever values they take. The roots and angles satisfy the facts the
 //! expansion uses (`√a · √a = a`, `z² = r² − x² − y²`, `sin² + cos² = 1`, the half-angle
-//! rules) and nothing more, so what is found is an identity of those facts; a root's sign is
-//! random per point, so a coefficient that vanishes for one sign only is caught.
+//! rules) and nothing more, so what is found is an identity of those facts. It must hold for
+//! every sign of every root: the real value takes one of them (the positive root), and which
+//! one that is in the field is not known, so a coefficient that vanishes for some signs only
+//! is not taken as 0.
 //!
 //! A non-zero coefficient of total degree `D` (as a rational function: its numerator's) is
-//! taken for 0 with probability at most `(D / q)^POINTS` (Schwartz–Zippel, independent
-//! points): for `D < 2²⁰`, below `2⁻¹²⁰`; one that is 0 for one root's sign only, with
-//! probability `2^-ROOTED_POINTS` = 2⁻⁶⁴ — both under the 2⁻⁶⁰ per decision the design asks.
-//! A known gap: the 2⁻⁶⁴ is for a dependence on one root's sign. A coefficient that is 0 for
-//! every combination of k roots' signs but one can pass with probability up to
-//! (1 − 2⁻ᵏ)⁶⁴; that needs radicands that are products of each other's squares (`√(x²)`
-//! beside `x`), which the bound does not exclude.
+//! nonzero for at least one combination of signs, and that combination is taken for 0 with
+//! probability at most `(D / q)^POINTS` (Schwartz–Zippel, independent points): for `D < 2²⁰`
+//! and at most `2^MAX_ROOTS` combinations, below `2¹² · 2⁻¹²⁰ = 2⁻¹⁰⁸` — under the 2⁻⁶⁰ per
+//! decision the design asks, whatever the roots' radicands (`√(x²)` beside `x` too).
 //! The points come from a fixed seed, so builds are reproducible; they are chosen
 //! independently of any block. A coefficient whose evaluation divides by 0 (or overflowed
 //! exact arithmetic), or that meets too many points off the variety, is reported as not
@@ -118,23 +117,47 @@ struct Point<'a> {
     /// The coefficients' denominators' reciprocals met so far (`½` in most terms).
     denominators: HashMap<i128, Option<u64>>,
     angles: HashMap<Polynomial, Result<(u64, u64), Miss>>,
-    /// Whether a square root was taken (its sign is a choice the zero must not depend on).
-    rooted: bool,
+    /// The atoms whose square root was taken, in the order first met (each sign is a choice
+    /// the zero must not depend on).
+    roots: Vec<AtomId>,
+    /// Which of those roots take the other sign than the point's pseudo-random one (bit `i`
+    /// for `roots[i]`): [`is_zero`] evaluates every combination.
+    flips: u64,
 }
 
-impl Point<'_> {
+impl<'a> Point<'a> {
+    /// The `attempt`-th point of the fixed sequence, its roots' signs flipped by `flips`.
+    fn new(atoms: &'a Atoms, attempt: u64, flips: u64) -> Point<'a> {
+        Point {
+            atoms,
+            seed: mix(0x5EED_0000 + attempt),
+            values: HashMap::new(),
+            inverses: HashMap::new(),
+            denominators: HashMap::new(),
+            angles: HashMap::new(),
+            roots: Vec::new(),
+            flips,
+        }
+    }
+
     fn free(&self, salt: u64) -> u64 {
         mix(self.seed ^ mix(salt)) % PRIME
     }
 
-    /// A square root of `a` in the field, of a pseudo-random sign (q ≡ 3 mod 4).
-    fn root(&mut self, a: u64, salt: u64) -> Result<u64, Miss> {
+    /// A square root of `a` in the field (q ≡ 3 mod 4) for the atom `id`, of a pseudo-random
+    /// sign, the other one where `flips` says so.
+    fn root(&mut self, a: u64, id: AtomId) -> Result<u64, Miss> {
         let r = power(a, (PRIME + 1) / 4);
         if mul(r, r) != a {
             return Err(Miss::Retry);
         }
-        self.rooted = true;
-        Ok(if self.free(salt ^ 0xA5A5) & 1 == 0 { r } else { (PRIME - r) % PRIME })
+        let position = self.roots.iter().position(|&root| root == id).unwrap_or_else(|| {
+            self.roots.push(id);
+            self.roots.len() - 1
+        });
+        let flipped = position < 64 && self.flips >> position & 1 == 1;
+        let negative = (self.free(id as u64 ^ 0xA5A5) & 1 == 1) != flipped;
+        Ok(if negative { (PRIME - r) % PRIME } else { r })
     }
 
     /// `(sin p, cos p)` on the unit circle, the double angle's from its half where both are
@@ -172,7 +195,7 @@ impl Point<'_> {
             Atom::Cut(p) => self.polynomial(p),
             Atom::Call(ScalarFunction::Sqrt, arguments) => {
                 let radicand = self.polynomial(&arguments[0]);
-                radicand.and_then(|a| self.root(a, id as u64))
+                radicand.and_then(|a| self.root(a, id))
             }
             Atom::Call(function @ (ScalarFunction::Sin | ScalarFunction::Cos), arguments) => {
                 self.angle(&arguments[0]).map(|(s, c)| if *function == ScalarFunction::Sin { s } else { c })
@@ -180,7 +203,7 @@ impl Point<'_> {
             // An input declared of a given square (`unit`): a root of it.
             Atom::Input { .. } if self.atoms.square_fact(id).is_some() => {
                 let square = self.atoms.square_fact(id).cloned().unwrap_or_default();
-                self.polynomial(&square).and_then(|a| self.root(a, id as u64))
+                self.polynomial(&square).and_then(|a| self.root(a, id))
             }
             // Other inputs, and functions the field cannot evaluate: free values.
             Atom::Input { .. } | Atom::Call(..) => Ok(self.free(id as u64)),
@@ -229,15 +252,7 @@ impl Point<'_> {
 /// further evaluations); `None` where the evaluation divides by 0 or overflowed.
 fn evaluations<'a>(p: &'a Polynomial, atoms: &'a Atoms) -> impl Iterator<Item = Option<(Point<'a>, u64)>> + 'a {
     (0..ATTEMPTS).filter_map(move |attempt| {
-        let mut point = Point {
-            atoms,
-            seed: mix(0x5EED_0000 + attempt),
-            values: HashMap::new(),
-            inverses: HashMap::new(),
-            denominators: HashMap::new(),
-            angles: HashMap::new(),
-            rooted: false,
-        };
+        let mut point = Point::new(atoms, attempt, 0);
         match point.polynomial(p) {
             Ok(value) => Some(Some((point, value))),
             Err(Miss::Unknown) => Some(None),
@@ -252,16 +267,17 @@ pub fn names_a_temporary(p: &Polynomial, atoms: &Atoms) -> bool {
     p.terms().any(|(monomial, _)| monomial.iter().any(|&(atom, _)| matches!(atoms.definition(atom), Atom::Cut(_))))
 }
 
-/// Points needed where a square root's sign was chosen: a coefficient that is 0 for one sign
-/// only is caught unless every point chose it, 2⁻⁶⁴.
-const ROOTED_POINTS: usize = 64;
-
 /// At most this many points are tried (those off the variety are retried).
 const ATTEMPTS: u64 = 512;
 
-/// Whether `p` is 0 once every named temporary stands for its definition (by evaluation at
-/// [`POINTS`] points, or [`ROOTED_POINTS`] where square roots were taken; see the module
-/// documentation for what is proved and how surely).
+/// The most square roots a coefficient's zero is tested through: every combination of their
+/// signs is evaluated at each point, `2^k` evaluations. A coefficient through more is not
+/// known to be 0.
+const MAX_ROOTS: usize = 12;
+
+/// Whether `p` is 0 once every named temporary stands for its definition: 0 at [`POINTS`]
+/// points, at each for every combination of the signs of the square roots it meets (see
+/// the module documentation for what is proved and how surely).
 pub fn is_zero(p: &Polynomial, atoms: &Atoms) -> bool {
     if p.is_zero() {
         return true;
@@ -269,18 +285,44 @@ pub fn is_zero(p: &Polynomial, atoms: &Atoms) -> bool {
     if !names_a_temporary(p, atoms) {
         return false;
     }
-    let (mut zeros, mut rooted) = (0, false);
-    for evaluation in evaluations(p, atoms) {
-        match evaluation {
-            Some((point, 0)) => rooted |= point.rooted,
-            Some(_) | None => return false,
+    let mut zeros = 0;
+    for attempt in 0..ATTEMPTS {
+        match zero_for_every_sign(p, atoms, attempt) {
+            Some(true) => zeros += 1,
+            Some(false) => return false,
+            None => continue,
         }
-        zeros += 1;
-        if zeros >= if rooted { ROOTED_POINTS } else { POINTS } {
+        if zeros >= POINTS {
             return true;
         }
     }
     false
+}
+
+/// At the `attempt`-th point: whether `p` is 0 for every combination of its roots' signs
+/// (false also where it is not known: a division by 0, more than [`MAX_ROOTS`] roots);
+/// `None` where one of them leaves the facts' variety (a root of a non-residue).
+fn zero_for_every_sign(p: &Polynomial, atoms: &Atoms, attempt: u64) -> Option<bool> {
+    let mut roots = 0;
+    let mut flips = 0u64;
+    loop {
+        let mut point = Point::new(atoms, attempt, flips);
+        match point.polynomial(p) {
+            Ok(0) => {}
+            Ok(_) | Err(Miss::Unknown) => return Some(false),
+            Err(Miss::Retry) => return None,
+        }
+        if flips == 0 {
+            roots = point.roots.len();
+            if roots > MAX_ROOTS {
+                return Some(false);
+            }
+        }
+        flips += 1;
+        if flips >> roots != 0 {
+            return Some(true);
+        }
+    }
 }
 
 /// The rational `n / d` with `|n|, d < 2³⁰` that `v` is, if there is one (rational
@@ -452,6 +494,30 @@ mod tests {
         // Through a reciprocal: t · (1 / t) − 1.
         let inverse_t = Polynomial::term(vec![(atoms.intern(Atom::Cut(square.clone())), -1)], Rational::ONE);
         assert!(is_zero(&t.mul(&inverse_t, &atoms).sub(&Polynomial::constant(Rational::ONE)), &atoms));
+    }
+
+    #[test]
+    fn a_zero_must_hold_for_every_sign_of_every_root() {
+        let mut atoms = Atoms::default();
+        let x = Polynomial::atom(atoms.intern(Atom::Input { param: 0, access: Access::Whole }));
+        let x2 = x.mul(&x, &atoms);
+        // Ten roots of x² (different atoms: rᵢ = √(i²x²) / i), each x or −x in the field.
+        let roots: Vec<Polynomial> = (1..=10)
+            .map(|i| {
+                let radicand = x2.scale(Rational::integer(i * i));
+                Polynomial::atom(atoms.intern(Atom::call(ScalarFunction::Sqrt, radicand))).scale(Rational::new(1, i))
+            })
+            .collect();
+        // Π (rᵢ − x) is 0 unless every root is −x: for all but one of the 1024 combinations of
+        // signs (64 points of random signs would take it for 0 with probability 94%). For the
+        // reals' positive roots it is (|x| − x)¹⁰, not 0 for x < 0.
+        let product = roots.iter().fold(Polynomial::constant(Rational::ONE), |p, r| p.mul(&r.sub(&x), &atoms));
+        let named = Polynomial::atom(atoms.intern(Atom::Cut(product)));
+        assert!(!is_zero(&named, &atoms));
+        // Whereas (r₁ − x)(r₁ + x) is 0 for every sign.
+        let difference = roots[0].sub(&x).mul(&roots[0].add(&x), &atoms);
+        let named = Polynomial::atom(atoms.intern(Atom::Cut(difference)));
+        assert!(is_zero(&named, &atoms));
     }
 
     #[test]
