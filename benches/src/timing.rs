@@ -23,7 +23,7 @@ pub trait Visitor<V, S, P> {
 }
 
 /// A one-target solver as a whole-slice one: every pose is written to memory, and each input
-/// is loaded from its slice, as a user's loop loads it ([`run`] hands the slices through
+/// is loaded from its slice, as a user's loop loads it ([`run_once`] hands the slices through
 /// `black_box`, so nothing about their contents is known to the optimiser). Not each value
 /// through `black_box`: that copies it to the stack first, and where LLVM then reads the copy
 /// at another width (a `Vec3`'s y and z as one 8-byte load), the failed store forwarding
