@@ -1016,10 +1016,7 @@ impl<'a> Expander<'a> {
                     Origin::At(origin) => {
                         let differences: Vec<Polynomial> =
                             coordinates.iter().zip(origin).map(|(c, o)| c.sub(o)).collect();
-                        differences
-                            .into_iter()
-                            .map(|d| if d.len() < 2 { d } else { Polynomial::atom(self.atoms.intern(Atom::Cut(d))) })
-                            .collect()
+                        differences.into_iter().map(|d| self.named(d)).collect()
                     }
                 };
                 up(&coordinates, &self.atoms)

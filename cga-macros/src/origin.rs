@@ -18,7 +18,7 @@
 //! outputs moved back must fit their types again, or the translated expansion is not used.
 
 use crate::algebra::{Multivector, Product};
-use crate::blade::{self, Lookup};
+use crate::blade::{self, Lookup, NullBlade};
 use crate::functions::{self, Builtin};
 use crate::parse::{Block, Expr, ExprKind};
 use crate::polynomial::{Atoms, Polynomial, Rational};
@@ -78,20 +78,18 @@ fn covariant(expr: &Expr, bound: &[String], points: &mut usize) -> bool {
 /// `einf` or the pseudoscalar (a multiple of `e12345`): the blades no translation moves.
 fn invariant(value: &Multivector) -> bool {
     let terms: Vec<_> = value.terms().collect();
-    let einf = match blade::lookup("einf") {
-        Lookup::Blade(blade) => blade.value(),
-        _ => return false,
-    };
+    let einf = blade::from_null_basis([(NullBlade::INFINITY, Polynomial::constant(Rational::ONE))]);
     (terms.len() == 1 && terms[0].0 == 0b11111) || *value == einf
 }
 
 /// `T v T̃` for the translator `T = 1 − ½ a einf` by the Euclidean vector `a`: `v` seen from
-/// the origin again, where it was computed from `a`.
+/// the origin again, where it was computed from `a`. (`a einf = a ∧ einf`: `a ⟂ einf`.)
 pub fn moved_back(value: &Multivector, a: &[Polynomial], atoms: &Atoms) -> Multivector {
-    let Lookup::Blade(einf) = blade::lookup("einf") else { unreachable!("einf is a blade") };
-    let vector = Multivector::from_terms(a.iter().enumerate().map(|(i, c)| (1 << i, c.clone())));
-    let half = Polynomial::constant(Rational::new(-1, 2));
-    let translator = Multivector::scalar(Polynomial::constant(Rational::ONE))
-        .add(&vector.product(&einf.value(), Product::Geometric, atoms).scale(&half, atoms));
+    let mut translator = vec![(NullBlade::SCALAR, Polynomial::constant(Rational::ONE))];
+    for (i, c) in a.iter().enumerate() {
+        let blade = NullBlade { euclidean: 1 << i, ..NullBlade::INFINITY };
+        translator.push((blade, c.scale(Rational::new(-1, 2))));
+    }
+    let translator = blade::from_null_basis(translator);
     translator.product(value, Product::Geometric, atoms).product(&translator.reverse(), Product::Geometric, atoms)
 }
