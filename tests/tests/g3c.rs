@@ -207,4 +207,4 @@ fn the_suite_costs_no_more_than_today() {
 }
 
 /// Issue 10's target is 2 500.
-const TOTAL_MULTIPLICATIONS: usize = 1592;
+const TOTAL_MULTIPLICATIONS: usize = 1581;
