@@ -44,6 +44,26 @@ pub fn per_target<V: Copy, S: Copy, P>(solve: impl Fn(V, S) -> P) -> impl FnMut(
     }
 }
 
+/// [`per_target`] for inputs too large to copy per call, such as a two-bone job (240 bytes):
+/// `solve` takes each by reference, as a caller iterating over its jobs does. Passed by value,
+/// each job is copied through the stack (a `memcpy` call per job), a cost of the harness, not
+/// of the solve (`TwoBoneIk::solve` 144 ns with the copy, 120 without, the same code).
+///
+/// ```
+/// let mut solve_all = benches::timing::per_job(|job: &[f32; 64], s: f32| job[63] + s);
+/// let mut out = [0.0; 1];
+/// solve_all(&[[1.0; 64]], &[10.0], &mut out);
+/// assert_eq!(out, [11.0]);
+/// ```
+#[inline(always)]
+pub fn per_job<V, S: Copy, P>(solve: impl Fn(&V, S) -> P) -> impl FnMut(&[V], &[S], &mut [P]) {
+    move |jobs, swivels, poses| {
+        for ((pose, job), &swivel) in poses.iter_mut().zip(jobs).zip(swivels) {
+            *pose = solve(job, swivel);
+        }
+    }
+}
+
 /// One timed run: every target solved, then every pose given to `black_box` (so none of them
 /// can be left uncomputed).
 ///

@@ -6,7 +6,7 @@
 use glam::{Mat4, Quat, Vec3};
 use ik::{TwoBoneCorrection, TwoBoneIk};
 
-use crate::timing::{per_target, Visitor};
+use crate::timing::{per_job, Visitor};
 
 /// `count` chains with reachable targets and poles across them, from a fixed seed: each a
 /// start joint turned and placed at random, bones of 0.3…1 along each joint's +Y, the mid
@@ -47,7 +47,7 @@ pub fn jobs(count: usize) -> Vec<TwoBoneIk> {
 /// Every two-bone implementation: `two_bone` (one `solve` per job) and `two_bone_many`
 /// (`TwoBoneIk::solve_many`). The "swivels" are unit: a job carries everything.
 pub fn each(visitor: &mut impl Visitor<TwoBoneIk, (), TwoBoneCorrection>) {
-    visitor.visit("two_bone", per_target(|job: TwoBoneIk, _: ()| job.solve().expect("a valid job")));
+    visitor.visit("two_bone", per_job(|job: &TwoBoneIk, _: ()| job.solve().expect("a valid job")));
     visitor.visit("two_bone_many", |jobs: &[TwoBoneIk], _: &[()], out: &mut [TwoBoneCorrection]| {
         TwoBoneIk::solve_many(jobs, out).expect("valid jobs")
     });
