@@ -21,7 +21,8 @@ pub(crate) struct UnitArm<T> {
     /// `1 / (prescale · (L1 + L2))`: targets in units of `L1 + L2` are
     /// `(pw · prescale) · inverse_scale`.
     pub inverse_scale: T,
-    /// 1, or a power of two for arms so short (subnormal) that `1 / (L1 + L2)` overflows.
+    /// 1, or a power of two for arms so short that `L1 + L2` is subnormal (where
+    /// `1 / (L1 + L2)` can overflow).
     pub prescale: T,
     /// Squared distances (unscaled) that are certainly within the tolerant shell: a finite
     /// target with `inside ≤ |pw|² ≤ outside` needs no further check.
@@ -42,7 +43,8 @@ impl<T: Precision> UnitArm<T> {
         let upper = (max + slack) * (max + slack);
         // If even the upper bound's square underflows, a zero |pw|² says nothing.
         let outside = if upper >= T::MIN_POSITIVE { upper.min(T::MAX) } else { constant(-1.0) };
-        let prescale = if (constant(1.0) / max).is_finite() { constant(1.0) } else { constant(4_294_967_296.0) };
+        // `1 / max` is finite for every normal `max` (a comparison, not a division waited for).
+        let prescale = if max >= T::MIN_POSITIVE { constant(1.0) } else { constant(4_294_967_296.0) };
         let inverse_scale = constant(1.0) / (max * prescale);
         let (l1, l2) = (l1 * prescale * inverse_scale, l2 * prescale * inverse_scale);
         UnitArm { l1, l2, delta: (l1 - l2) * (l1 + l2), inverse_scale, prescale, inside, outside }
@@ -124,7 +126,13 @@ impl<T: Precision> ArmOf<T> {
     /// See `Arm::new`.
     pub(crate) fn new(l1: T, l2: T) -> Result<Self, IkError> {
         check_lengths(l1, l2)?;
-        Ok(ArmOf { l1, l2, unit: UnitArm::new(l1, l2) })
+        Ok(Self::from_checked_lengths(l1, l2))
+    }
+
+    /// [`Self::new`] for lengths [`check_lengths`] accepted.
+    #[inline(always)]
+    pub(crate) fn from_checked_lengths(l1: T, l2: T) -> Self {
+        ArmOf { l1, l2, unit: UnitArm::new(l1, l2) }
     }
 
     /// `(|L1 − L2|, L1 + L2)`.
@@ -220,7 +228,20 @@ impl<T: Precision> ArmOf<T> {
         self.kernel(d, n, sin_cos, false)
     }
 
-    /// [`Self::solve_reachable`] for an arm so short that `1 / (L1 + L2)` overflows, a
+    /// [`Self::solve_reachable_sin_cos`] for the target `distance · n`, with `n` unit (to
+    /// rounding) and `distance` within the (tolerant) shell: no square root or division
+    /// before the kernel where the caller knows both.
+    #[inline(always)]
+    pub(crate) fn solve_along(&self, distance: T, n: [T; 3], sin_cos: (T, T)) -> Quaternions<T> {
+        let UnitArm { inverse_scale, prescale, .. } = self.unit;
+        let d = distance * inverse_scale;
+        if prescale != T::from_f64(1.0) || d < T::ZERO_WRIST || (n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS) {
+            return self.solve_rare(scaled(n, distance), sin_cos);
+        }
+        self.kernel(d, n, sin_cos, false)
+    }
+
+    /// [`Self::solve_reachable`] for an arm so short that `L1 + L2` is subnormal, a
     /// wrist at the shoulder, or a target on the Z axis.
     #[cold]
     #[inline(never)]

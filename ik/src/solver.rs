@@ -126,6 +126,12 @@ macro_rules! arm_solver {
                 Ok($Arm { arm: ArmOf::new(l1, l2)? })
             }
 
+            /// [`Self::new`] for lengths `arm::check_lengths` accepted.
+            #[inline(always)]
+            pub(crate) fn from_checked_lengths(l1: $t, l2: $t) -> Self {
+                $Arm { arm: ArmOf::from_checked_lengths(l1, l2) }
+            }
+
             /// The upper arm's length `L1`.
             ///
             /// ```
@@ -215,10 +221,11 @@ macro_rules! arm_solver {
                 pose_of(self.arm.solve_reachable(pw.to_array(), swivel))
             }
 
-            /// [`Self::solve_reachable`] with the swivel given by its sine and cosine.
+            /// [`Self::solve_reachable_sin_cos`] for the target `distance · n` (`n` unit, the
+            /// distance within the tolerant shell), without recomputing either.
             #[inline(always)]
-            pub(crate) fn solve_reachable_sin_cos(&self, pw: $Vec3, sin_cos: ($t, $t)) -> $Pose {
-                pose_of(self.arm.solve_reachable_sin_cos(pw.to_array(), sin_cos))
+            pub(crate) fn solve_along(&self, distance: $t, n: $Vec3, sin_cos: ($t, $t)) -> $Pose {
+                pose_of(self.arm.solve_along(distance, n.to_array(), sin_cos))
             }
 
             /// Checks a target as [`Self::solve`] does: finite and within the (tolerant) shell.

@@ -4,7 +4,7 @@
 //! The geometry is the arm kernel's ([`crate::Arm::solve_clamped`]): the pole vector picks the
 //! swivel.
 
-use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
+use glam::{DMat4, DQuat, DVec3, DVec4, Mat4, Quat, Vec3, Vec3A, Vec4};
 
 use crate::batch::BatchError;
 use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
@@ -12,7 +12,7 @@ use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
 macro_rules! two_bone {
     (
         $Job:ident, $Correction:ident, $Arm:ident, $Limits:ident, $t:ident, $Vec3:ident, $Quat:ident,
-        $Mat4:ident, $Pose:ident, tiny: $tiny:expr, parallel: $parallel:expr, lanes: $lanes:path,
+        $Mat4:ident, $Pose:ident, $V:ident, $V4:ident, $point:path, tiny: $tiny:expr, parallel: $parallel:expr, lanes: $lanes:path,
         other: $Other:ident $as_other:ident $other_t:ty, back: $as_back:ident, $as_mat4:ident $as_vec3:ident
     ) => {
         /// Distances below this fraction of the chain's length count as 0.
@@ -100,8 +100,8 @@ macro_rules! two_bone {
             /// the start joint keeps the chain's current direction, and full extension and full
             /// fold are the arm kernel's limits.
             pub fn solve(&self) -> Result<$Correction, IkError> {
-                self.validate()?;
-                self.solve_validated()
+                let chain = self.chain()?;
+                self.solve_within(&chain, None)
             }
 
             /// Solves the job within joint limits (see
@@ -120,39 +120,31 @@ macro_rules! two_bone {
             /// limits are an argument rather than a field so that the job's struct literal stays
             /// ozz's.)
             pub fn solve_limited(&self, limits: &$Limits, frame: $Quat) -> Result<$Correction, IkError> {
-                self.validate()?;
+                let chain = self.chain()?;
+                // Before the limits' errors, as `solve` would find it (see `check`).
+                self.check_start_columns(self.start_column_squares())?;
                 if !frame.is_finite() {
                     return Err(IkError::NonFinite);
                 }
                 if (frame.length() - 1.0).abs() > 1e-3 {
                     return Err(IkError::InvalidLimits);
                 }
-                self.solve_within(Some((limits, frame.normalize())))
+                self.solve_within(&chain, Some((limits, frame.normalize())))
             }
 
-            /// [`Self::solve`] for a job [`Self::validate`] accepted.
+            /// The solve of a job whose checks gave `chain`, optionally within limits given in
+            /// a frame.
             #[inline]
-            fn solve_validated(&self) -> Result<$Correction, IkError> {
-                self.solve_within(None)
-            }
-
-            /// The solve, optionally within limits given in a frame.
-            #[inline]
-            fn solve_within(&self, limited: Option<(&$Limits, $Quat)>) -> Result<$Correction, IkError> {
+            fn solve_within(&self, chain: &Chain, limited: Option<(&$Limits, $Quat)>) -> Result<$Correction, IkError> {
                 if self.weight <= 0.0 {
+                    self.check_start_columns(self.start_column_squares())?;
                     return Ok($Correction { start: $Quat::IDENTITY, mid: $Quat::IDENTITY, reached: false });
                 }
-                let s = self.start.w_axis.truncate();
-                let m = self.mid.w_axis.truncate();
-                let e = self.end.w_axis.truncate();
-                let (upper, lower) = (m - s, e - m);
-                let (l1, l2) = (upper.length(), lower.length());
-                let arm = $Arm::new(l1, l2).map_err(bone_error)?;
+                let Chain { upper, lower, l1, l2, hinge, start_determinant, mut to_target, distance } = *chain;
+                let arm = $Arm::from_checked_lengths(l1, l2);
                 let scale = l1 + l2;
 
                 // The target, softened (ozz's curve), in start-relative model coordinates.
-                let mut to_target = self.target - s;
-                let distance = to_target.length();
                 let soft_reach = scale * self.soften.clamp(0.0, 1.0);
                 let rest = scale - soft_reach;
                 let mut target_distance = distance;
@@ -168,30 +160,29 @@ macro_rules! two_bone {
                 // The chain's current hinge (model space); a positive turn about it opens the
                 // angle between the bones. A mirroring mid matrix (negative determinant) turns
                 // the other way about its image of `mid_axis`.
-                let hinge = self.mid.transform_vector3(self.mid_axis).try_normalize().ok_or(IkError::DegenerateBone)?;
-                let hinge = if is_mirroring(&self.mid) { -hinge } else { hinge };
+                let hinge = if linear_determinant(&self.mid) < 0.0 { -hinge } else { hinge };
                 // The target's direction: the current end's (or upper arm's) if it is at the start.
                 let tiny = TINY * scale;
                 let direction = if target_distance > tiny {
                     to_target / target_distance
                 } else {
-                    let direction = [e - s, upper].into_iter().find(|v| v.length() > tiny).unwrap_or($Vec3::Z).normalize();
+                    let direction = [upper + lower, upper].into_iter().find(|v| v.length() > tiny).unwrap_or($V::Z).normalize();
                     target_distance = (l1 - l2).abs().max(tiny);
                     to_target = direction * target_distance;
                     direction
                 };
                 // The elbow's side: towards the pole, else the current elbow's side, else the
                 // side the hinge bends to (each where it is off the target line).
-                let off_line = |v: &$Vec3| v.cross(direction).length_squared() > PARALLEL * PARALLEL * v.length_squared();
-                let side = [self.pole, upper, hinge.cross(direction)]
+                let off_line = |v: &$V| v.cross(direction).length_squared() > PARALLEL * PARALLEL * v.length_squared();
+                let side = [$V::from(self.pole), upper, hinge.cross(direction)]
                     .into_iter()
                     .find(off_line)
                     .unwrap_or_else(|| direction.any_orthonormal_vector());
                 // The swivel as its sine and cosine (no angle), turned by the twist; within
                 // limits, in the limits' frame (the swivel's reference is that frame's +Z).
                 let (sin, cos) = match limited {
-                    None => $Arm::swivel_sin_cos_towards(direction, side),
-                    Some((_, frame)) => $Arm::swivel_sin_cos_towards(frame.inverse() * direction, frame.inverse() * side),
+                    None => $Arm::swivel_sin_cos_towards(direction.into(), side.into()),
+                    Some((_, frame)) => $Arm::swivel_sin_cos_towards((frame.inverse() * direction).into(), (frame.inverse() * side).into()),
                 };
                 let (sin, cos) = if self.twist == 0.0 {
                     (sin, cos)
@@ -205,35 +196,39 @@ macro_rules! two_bone {
                         // `solve_clamped` does, from the distance and direction known here.
                         let (min, max) = arm.reach();
                         let clamped = if target_distance > max {
-                            direction * max
+                            max
                         } else if target_distance < min {
-                            direction * min
+                            min
                         } else {
-                            to_target
+                            target_distance
                         };
-                        (arm.solve_reachable_sin_cos(clamped, (sin, cos)), reached)
+                        (arm.solve_along(clamped, direction.into(), (sin, cos)), reached)
                     }
                     Some((limits, frame)) => {
-                        let local = arm.solve_limited_clamped(frame.inverse() * to_target, sin.atan2(cos), limits)?.pose;
+                        let local = arm.solve_limited_clamped((frame.inverse() * to_target).into(), sin.atan2(cos), limits)?.pose;
                         let pose = crate::$Pose { shoulder: frame * local.shoulder, elbow: local.elbow };
                         let (_, wrist) = arm.forward(&pose);
-                        (pose, reached && (wrist - to_target).length() <= 1e3 * tiny)
+                        (pose, reached && ($V::from(wrist) - to_target).length() <= 1e3 * tiny)
                     }
                 };
 
                 // The mid correction: a turn about the hinge from the current opening angle φ
-                // to the solved one ψ = π − bend, built from their cosines and sines (no angle):
-                // the turn by Δ = ψ − φ is the unit quaternion along (1 + cos Δ, sin Δ · axis).
+                // to the solved one ψ = π − bend, by Δ = ψ − φ, built from the cosines and sines
+                // of the half angles (no angle): the unit quaternion (sin(Δ/2) axis, cos(Δ/2)),
+                // with Δ/2 = π/2 − (bend/2 + φ/2). The solved elbow is from_rotation_x(bend), so
+                // its (x, w) are bend/2's (sin, cos): after the kernel, two products and a sum.
                 let (a, b) = (-upper, lower);
                 let (cos_current, sin_current) = (a.dot(b), hinge.dot(a.cross(b)));
-                let norm = (cos_current * cos_current + sin_current * sin_current).sqrt();
-                let (cos_current, sin_current) = if norm > 0.0 { (cos_current / norm, sin_current / norm) } else { (1.0, 0.0) };
-                // The solved elbow is from_rotation_x(bend): (x, w) = (sin, cos) of bend / 2.
+                let (half_cos, half_sin) = half_angle(cos_current, sin_current);
                 let (x, w) = (pose.elbow.x, pose.elbow.w);
-                let (cos_solved, sin_solved) = (x * x - w * w, 2.0 * w * x);
-                let cos_turn = cos_solved * cos_current + sin_solved * sin_current;
-                let sin_turn = sin_solved * cos_current - cos_solved * sin_current;
-                let mid = turn(self.mid_axis.normalize(), cos_turn, sin_turn);
+                let (cos_half_turn, sin_half_turn) = (x * half_cos + w * half_sin, w * half_cos - x * half_sin);
+                let mid = {
+                    let v = self.mid_axis.normalize() * sin_half_turn;
+                    $Quat::from_xyzw(v.x, v.y, v.z, cos_half_turn)
+                };
+                // The whole turn's (the hinge's skew below needs it).
+                let cos_turn = cos_half_turn * cos_half_turn - sin_half_turn * sin_half_turn;
+                let sin_turn = 2.0 * sin_half_turn * cos_half_turn;
 
                 // The start correction. The current chain is the kernel's rest arm (upper arm
                 // along +Z, bending about +X, so opening about −X) turned by `current`: the
@@ -243,7 +238,7 @@ macro_rules! two_bone {
                 // correction is `pose.shoulder · current⁻¹`.
                 let along = upper / l1;
                 let across = hinge.reject_from_normalized(along).try_normalize().unwrap_or_else(|| along.any_orthonormal_vector());
-                let current = $Quat::from_rotation_axes(-across, across.cross(along), along);
+                let current = $Quat::from_rotation_axes((-across).into(), across.cross(along).into(), along.into());
                 let model = pose.shoulder * current.conjugate();
                 // A hinge that is not perpendicular to both bones bends the forearm out of the
                 // plane the kernel solved in: the end would miss by about the skew angle times
@@ -255,7 +250,7 @@ macro_rules! two_bone {
                     let lower_bent = lower * c + h.cross(lower) * s + h * (h.dot(lower) * (1.0 - c));
                     let (_, wrist) = arm.forward(&pose);
                     match ((model * (upper + lower_bent)).try_normalize(), wrist.try_normalize()) {
-                        (Some(from), Some(to)) => $Quat::from_rotation_arc(from, to) * model,
+                        (Some(from), Some(to)) => $Quat::from_rotation_arc(from.into(), to) * model,
                         _ => model,
                     }
                 } else {
@@ -263,12 +258,21 @@ macro_rules! two_bone {
                 };
                 // In the start joint's local space. Its matrix is k·O, O orthogonal with the
                 // columns made unit; conjugated by O, the turn about v is the turn about Oᵀ v,
-                // the other way round (about −Oᵀ v) where O mirrors.
-                let (x_axis, y_axis, z_axis) = (self.start.x_axis.truncate(), self.start.y_axis.truncate(), self.start.z_axis.truncate());
-                let v = if is_mirroring(&self.start) { -model.xyz() } else { model.xyz() };
-                let local = $Vec3::new(x_axis.dot(v) / x_axis.length(), y_axis.dot(v) / y_axis.length(), z_axis.dot(v) / z_axis.length());
+                // the other way round (about −Oᵀ v) where O mirrors. The rows of its 3×3 part
+                // give Oᵀ v and the columns' lengths at once (four lanes).
+                let v = $V::from(model.xyz());
+                let v = if start_determinant < 0.0 { -v } else { v };
+                let rows = self.start.transpose();
+                let (x_row, y_row, z_row) = ($point(rows.x_axis), $point(rows.y_axis), $point(rows.z_axis));
+                let column_squares = x_row * x_row + y_row * y_row + z_row * z_row;
+                // The one check the quick one leaves to here (the exact checks make it last).
+                self.check_start_columns(column_squares)?;
+                let products = x_row * v.x + y_row * v.y + z_row * v.z;
+                let local = products / column_squares.sqrt();
                 let start = $Quat::from_xyzw(local.x, local.y, local.z, model.w);
-                let (start, mid) = (canonical(start), canonical(mid));
+                // The mid correction is unit as built (from unit half angles); the start one
+                // only where the start joint's columns are orthogonal.
+                let (start, mid) = (canonical(start), with_positive_w(mid));
                 if self.weight >= 1.0 {
                     return Ok($Correction { start, mid, reached });
                 }
@@ -352,10 +356,59 @@ macro_rules! two_bone {
                 }
             }
 
-            /// The input checks of [`Self::solve`]. Inline, so that the solve shares what both
-            /// compute (the bone lengths, the hinge).
+            /// The input checks of [`Self::solve`], and what they compute that the solve needs
+            /// (the bones, their lengths, the hinge, the target), so that it is computed once.
+            /// A quick test that the job is certainly valid first: its numbers finite and the
+            /// squares of its sizes well inside the ranges the exact checks accept (squared:
+            /// no square root); the exact checks only where it is not sure.
             #[inline(always)]
-            fn validate(&self) -> Result<(), IkError> {
+            fn chain(&self) -> Result<Chain, IkError> {
+                let (s, m, e) = ($point(self.start.w_axis), $point(self.mid.w_axis), $point(self.end.w_axis));
+                let (upper, lower) = (m - s, e - m);
+                let hinge = $V::from(self.mid.transform_vector3(self.mid_axis));
+                let to_target = $V::from(self.target) - s;
+                let start_determinant = linear_determinant(&self.start);
+                let (upper_squared, lower_squared) = (upper.length_squared(), lower.length_squared());
+                let (hinge_squared, distance_squared) = (hinge.length_squared(), to_target.length_squared());
+
+                // `x · 0` is ±0 for a finite x and NaN otherwise; a sum of ±0s is ±0. Summed
+                // first, four numbers at a time: a sum that overflows says "not sure".
+                let (t, p, a) = (self.target, self.pole, self.mid_axis);
+                let sum = self.start.x_axis + self.start.y_axis + self.start.z_axis + self.start.w_axis
+                    + (self.mid.x_axis + self.mid.y_axis + self.mid.z_axis + self.mid.w_axis)
+                    + (self.end.x_axis + self.end.y_axis + self.end.z_axis + self.end.w_axis)
+                    + ($V4::new(t.x, t.y, t.z, p.x) + $V4::new(p.y, p.z, a.x, a.y) + $V4::new(a.z, self.twist, self.soften, self.weight));
+                // |mid_axis| within 1e-3 of 1: its square within [0.998001, 1.002001], less a
+                // margin; lengths, the hinge's image and the determinant far from 0 and from
+                // overflow; min(L1, L2) ≥ MIN_RATIO (L1 + L2) follows from min ≥ 2 MIN_RATIO max.
+                let sizes = $V4::new(upper_squared, lower_squared, hinge_squared, start_determinant.abs());
+                let axis_squared = a.length_squared();
+                let ratio = $Arm::MIN_RATIO;
+                let certain = (sum * 0.0).cmpeq($V4::ZERO).all()
+                    && (sizes.cmpge($V4::splat(1e-30)) & sizes.cmple($V4::splat(1e30))).all()
+                    && distance_squared <= 1e30
+                    && (0.9981..=1.0019).contains(&axis_squared)
+                    && upper_squared.min(lower_squared) >= 4.01 * ratio * ratio * upper_squared.max(lower_squared);
+                if !certain {
+                    self.check()?;
+                }
+                Ok(Chain {
+                    upper,
+                    lower,
+                    l1: upper_squared.sqrt(),
+                    l2: lower_squared.sqrt(),
+                    hinge: hinge * (1.0 / hinge_squared.sqrt()),
+                    start_determinant,
+                    to_target,
+                    distance: distance_squared.sqrt(),
+                })
+            }
+
+            /// The exact input checks of [`Self::solve`], for a job the quick check is not
+            /// sure of.
+            #[cold]
+            #[inline(never)]
+            fn check(&self) -> Result<(), IkError> {
                 // `x · 0` is ±0 for a finite x and NaN otherwise, and a sum of ±0s equals 0: a
                 // few vector operations instead of a test per number (51 of them).
                 let zero = |m: $Mat4| m * 0.0;
@@ -371,26 +424,70 @@ macro_rules! two_bone {
                 }
                 // The start joint's rotation is read from its matrix: it must be invertible
                 // (the 3×3 part's determinant, a triple product).
-                let determinant = linear_determinant(&self.start);
-                if determinant == 0.0 || !determinant.is_finite() {
+                let start_determinant = linear_determinant(&self.start);
+                if start_determinant == 0.0 || !start_determinant.is_finite() {
                     return Err(IkError::DegenerateBone);
                 }
-                let (s, m, e) = (self.start.w_axis.truncate(), self.mid.w_axis.truncate(), self.end.w_axis.truncate());
-                let (l1, l2) = ((m - s).length(), (e - m).length());
+                let (s, m, e) = ($point(self.start.w_axis), $point(self.mid.w_axis), $point(self.end.w_axis));
                 // Everything the solve reads is checked here, so a job that passes cannot fail
                 // later (`solve_many` writes nothing on an error): bone lengths that overflow,
-                // a mid joint whose matrix turns the hinge axis into 0, a target that far away.
-                // The solve's arm's own checks (a bone of length 0, or too short beside the other).
-                crate::arm::check_lengths(l1, l2).map_err(bone_error)?;
-                let hinge = self.mid.transform_vector3(self.mid_axis);
-                if !hinge.is_finite() || hinge.length() == 0.0 || !hinge.length().is_finite() {
+                // a mid joint whose matrix turns the hinge axis into 0 (or too near it to be
+                // made unit), a target that far away. The solve's arm's own checks (a bone of
+                // length 0, or too short beside the other).
+                crate::arm::check_lengths((m - s).length(), (e - m).length()).map_err(bone_error)?;
+                let hinge = $V::from(self.mid.transform_vector3(self.mid_axis));
+                if hinge.try_normalize().is_none() {
                     return Err(IkError::DegenerateBone);
                 }
-                if !(self.target - s).length().is_finite() {
+                if !($V::from(self.target) - s).length().is_finite() {
                     return Err(IkError::NonFinite);
                 }
-                Ok(())
+                // Last, as the solve tests it where it reads them (the quick check does not):
+                // the start joint's columns' lengths, which the solve divides by.
+                self.check_start_columns(self.start_column_squares())
             }
+
+            /// The squared lengths of the start joint's first three columns, as one vector
+            /// operation on the rows of its 3×3 part.
+            #[inline(always)]
+            fn start_column_squares(&self) -> $V {
+                let rows = self.start.transpose();
+                let (x_row, y_row, z_row) = ($point(rows.x_axis), $point(rows.y_axis), $point(rows.z_axis));
+                x_row * x_row + y_row * y_row + z_row * z_row
+            }
+
+            /// [`IkError::DegenerateBone`] unless the start joint's columns' squared lengths are
+            /// normal numbers (not 0 or overflowed: their square roots are divided by).
+            #[inline(always)]
+            fn check_start_columns(&self, column_squares: $V) -> Result<(), IkError> {
+                let readable = column_squares.cmpge($V::splat(<$t>::MIN_POSITIVE)) & column_squares.cmple($V::splat(<$t>::MAX));
+                if readable.all() {
+                    Ok(())
+                } else {
+                    Err(IkError::DegenerateBone)
+                }
+            }
+        }
+
+        /// What a job's checks compute that its solve needs, in model space.
+        #[derive(Clone, Copy)]
+        struct Chain {
+            /// The mid joint's position minus the start joint's.
+            upper: $V,
+            /// The end joint's position minus the mid joint's.
+            lower: $V,
+            /// `|upper|`.
+            l1: $t,
+            /// `|lower|`.
+            l2: $t,
+            /// The mid joint's matrix times `mid_axis`, made unit.
+            hinge: $V,
+            /// The determinant of the start joint's 3×3 part (non-zero, finite).
+            start_determinant: $t,
+            /// The target minus the start joint's position.
+            to_target: $V,
+            /// `|to_target|` (finite).
+            distance: $t,
         }
 
         impl crate::batch::two_bone::BatchJob for $Job {
@@ -415,12 +512,12 @@ macro_rules! two_bone {
             }
 
             fn validate(&self) -> Result<(), IkError> {
-                $Job::validate(self)
+                $Job::check(self)
             }
 
             #[inline]
             fn solve_validated(&self) -> Result<$Correction, IkError> {
-                $Job::solve_validated(self)
+                $Job::solve(self)
             }
 
             #[inline(always)]
@@ -429,15 +526,20 @@ macro_rules! two_bone {
             }
         }
 
-        /// The turn about the unit `axis` by the angle whose cosine and sine are given (unit):
-        /// the quaternion along `(1 + cos, sin · axis)`, without the angle; near a half turn,
-        /// where that vanishes, from the angle.
-        fn turn(axis: $Vec3, cos: $t, sin: $t) -> $Quat {
-            if 1.0 + cos > 1e-3 {
-                let v = axis * sin;
-                $Quat::from_xyzw(v.x, v.y, v.z, 1.0 + cos).normalize()
+        /// The cosine and sine of half the angle whose cosine and sine are proportional to
+        /// `(cos, sin)` (not both 0; else the angle is 0): the direction of `(1 + cos, sin)`,
+        /// or of `(sin, 1 − cos)` (the same, or its negative: the same rotation) where the
+        /// cosine is negative, so that neither is a difference of nearly equal numbers.
+        #[inline(always)]
+        fn half_angle(cos: $t, sin: $t) -> ($t, $t) {
+            let norm = (cos * cos + sin * sin).sqrt();
+            if norm > 0.0 {
+                let (cos, sin) = (cos / norm, sin / norm);
+                let (c, s) = if cos >= 0.0 { (1.0 + cos, sin) } else { (sin, 1.0 - cos) };
+                let inverse = 1.0 / (c * c + s * s).sqrt();
+                (c * inverse, s * inverse)
             } else {
-                $Quat::from_axis_angle(axis, sin.atan2(cos))
+                (1.0, 0.0)
             }
         }
 
@@ -452,36 +554,35 @@ macro_rules! two_bone {
         }
 
         /// The determinant of a joint matrix's 3×3 part (a triple product of its columns).
+        #[inline(always)]
         fn linear_determinant(m: &$Mat4) -> $t {
-            m.x_axis.truncate().dot(m.y_axis.truncate().cross(m.z_axis.truncate()))
-        }
-
-        /// Whether a joint matrix mirrors (its 3×3 part's determinant is negative).
-        fn is_mirroring(m: &$Mat4) -> bool {
-            linear_determinant(m) < 0.0
+            $point(m.x_axis).dot($point(m.y_axis).cross($point(m.z_axis)))
         }
 
         /// The same rotation with `w ≥ 0`, unit.
+        #[inline(always)]
         fn canonical(q: $Quat) -> $Quat {
-            let q = q.normalize();
-            if q.w < 0.0 {
-                -q
-            } else {
-                q
-            }
+            with_positive_w(q.normalize())
+        }
+
+        /// The same quaternion or its negative, whichever has `w ≥ 0` (a multiplication by
+        /// ±1, not a branch: the sign is as often one as the other).
+        #[inline(always)]
+        fn with_positive_w(q: $Quat) -> $Quat {
+            q * (1.0 as $t).copysign(q.w)
         }
     };
 }
 
 mod single {
     use super::*;
-    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, JointLimits, f32, Vec3, Quat, Mat4, ArmPose, tiny: 1e-6, parallel: 1e-4, lanes: crate::batch::two_bone::solve_many_f32,
+    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, JointLimits, f32, Vec3, Quat, Mat4, ArmPose, Vec3A, Vec4, Vec3A::from_vec4, tiny: 1e-6, parallel: 1e-4, lanes: crate::batch::two_bone::solve_many_f32,
         other: DTwoBoneIk as_f64 f64, back: as_f32, as_dmat4 as_dvec3);
 }
 
 mod double {
     use super::*;
-    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, DJointLimits, f64, DVec3, DQuat, DMat4, DArmPose, tiny: 1e-12, parallel: 1e-9, lanes: crate::batch::two_bone::solve_many_f64,
+    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, DJointLimits, f64, DVec3, DQuat, DMat4, DArmPose, DVec3, DVec4, DVec4::truncate, tiny: 1e-12, parallel: 1e-9, lanes: crate::batch::two_bone::solve_many_f64,
         other: TwoBoneIk as_f32 f32, back: as_f64, as_mat4 as_vec3);
 }
 

@@ -294,6 +294,19 @@ fn invalid_jobs_are_typed_errors() {
     assert_eq!(TwoBoneIk { mid: job.start, ..job }.solve(), Err(IkError::DegenerateBone));
     assert_eq!(TwoBoneIk { end: job.mid, ..job }.solve(), Err(IkError::DegenerateBone));
     assert_eq!(TwoBoneIk { start: Mat4::ZERO, ..job }.solve(), Err(IkError::DegenerateBone));
+    // A start joint whose columns' squared lengths overflow or underflow (its determinant is
+    // fine): the solve divides by their lengths. Once gave NaN in `solve_many` and a wrong
+    // rotation in `solve`; now an error in both, at any weight.
+    for scale in [3e38, -3e38, 1e-25] {
+        let mut start = job.start;
+        start.x_axis *= scale;
+        for weight in [1.0, 0.0] {
+            let bad = TwoBoneIk { start, weight, ..job };
+            assert_eq!(bad.solve(), Err(IkError::DegenerateBone), "{scale} {weight}");
+            let mut out = [TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }];
+            assert_eq!(TwoBoneIk::solve_many(&[bad], &mut out).map_err(|e| e.error), Err(IkError::DegenerateBone));
+        }
+    }
     // Weight 0 is no correction, whatever the target.
     let none = TwoBoneIk { weight: 0.0, ..job }.solve().unwrap();
     assert_eq!((none.start, none.mid, none.reached), (Quat::IDENTITY, Quat::IDENTITY, false));
@@ -406,6 +419,81 @@ fn solve_many_is_solve_per_job_and_reports_the_first_bad_one() {
     let error = TwoBoneIk::solve_many(&short, &mut untouched).unwrap_err();
     assert_eq!((error.index, error.error), (17, IkError::DegenerateArm));
     assert!(untouched.iter().all(|c| c.start.is_nan()));
+}
+
+/// A job's 60 numbers, in the order of its fields (three matrices by columns, the vectors,
+/// twist, soften, weight).
+fn numbers(job: &TwoBoneIk) -> [f32; 60] {
+    let mut out = [0.0; 60];
+    let (t, p, a) = (job.target, job.pole, job.mid_axis);
+    let tail = [t.x, t.y, t.z, p.x, p.y, p.z, a.x, a.y, a.z, job.twist, job.soften, job.weight];
+    out[..16].copy_from_slice(&job.start.to_cols_array());
+    out[16..32].copy_from_slice(&job.mid.to_cols_array());
+    out[32..48].copy_from_slice(&job.end.to_cols_array());
+    out[48..].copy_from_slice(&tail);
+    out
+}
+
+/// The job with the numbers `numbers` gave.
+fn from_numbers(n: &[f32; 60]) -> TwoBoneIk {
+    let matrix = |k: usize| Mat4::from_cols_slice(&n[k..k + 16]);
+    let vector = |k: usize| Vec3::new(n[k], n[k + 1], n[k + 2]);
+    TwoBoneIk {
+        start: matrix(0),
+        mid: matrix(16),
+        end: matrix(32),
+        target: vector(48),
+        pole: vector(51),
+        mid_axis: vector(54),
+        twist: n[57],
+        soften: n[58],
+        weight: n[59],
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1024))]
+
+    /// `solve` tests a job with a quick check of its own first (finite numbers, squared sizes
+    /// well inside the ranges), `solve_many` with the lanes' quick check; both leave what they
+    /// are not sure of to the same exact checks. With numbers of a valid job replaced by
+    /// extreme ones, both give the same error, or both solve it (finite, unit corrections).
+    #[test]
+    fn solve_and_solve_many_check_alike(
+        (chain, target, pole) in case(),
+        changes in prop::collection::vec((0..60usize, prop::sample::select(vec![
+            f32::NAN, f32::INFINITY, -f32::INFINITY, 0.0, -0.0, 1e-45, f32::MIN_POSITIVE, 1e-30, 1e-20,
+            1e-7, 1.0005, 0.9995, 1.002, 1e15, 1e19, 1e20, 1e30, 3e38, f32::MAX,
+        ]), any::<bool>()), 1..4),
+    ) {
+        let mut n = numbers(&chain.job(target, pole));
+        for (k, value, negative) in changes {
+            n[k] = if negative { -value } else { value };
+        }
+        let job = from_numbers(&n);
+        let mut many = [TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }];
+        match (job.solve(), TwoBoneIk::solve_many(&[job], &mut many)) {
+            (Ok(single), Ok(())) => {
+                for q in [single.start, single.mid, many[0].start, many[0].mid] {
+                    prop_assert!(q.is_finite() && is_canonical(q), "{:?}: {:?}, {:?}", job, single, many[0]);
+                }
+            }
+            (Err(single), Err(batch)) => prop_assert_eq!((single, batch.index), (batch.error, 0)),
+            (single, batch) => prop_assert!(false, "{:?}: solve {:?}, solve_many {:?}", job, single, batch),
+        }
+        // The f64 twin (the same code), on the same numbers.
+        let job = job.as_f64();
+        let mut many = [ik::DTwoBoneCorrection { start: DQuat::NAN, mid: DQuat::NAN, reached: false }];
+        match (job.solve(), DTwoBoneIk::solve_many(&[job], &mut many)) {
+            (Ok(single), Ok(())) => {
+                for q in [single.start, single.mid, many[0].start, many[0].mid] {
+                    prop_assert!(q.is_finite() && q.is_normalized() && q.w >= 0.0, "{:?}: {:?}, {:?}", job, single, many[0]);
+                }
+            }
+            (Err(single), Err(batch)) => prop_assert_eq!((single, batch.index), (batch.error, 0)),
+            (single, batch) => prop_assert!(false, "{:?}: solve {:?}, solve_many {:?}", job, single, batch),
+        }
+    }
 }
 
 #[test]

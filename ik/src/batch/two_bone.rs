@@ -242,7 +242,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let (l1, l2) = (upper.length(), lower.length());
     let scale = l1 + l2;
     let inverse_scale = one / scale;
-    require(max - inverse_scale);
+    require(scale - min_positive);
     let (l1_unit, l2_unit) = (l1 * inverse_scale, l2 * inverse_scale);
     let delta = (l1_unit - l2_unit) * (l1_unit + l2_unit);
 
@@ -303,14 +303,10 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
 
     // Clamped into the reachable shell along its direction, then the kernel.
     let (near, far) = ((l1 - l2).abs(), scale);
-    let clamped = V3::select(
-        far - target_distance,
-        V3::select(target_distance - near, to_target, direction.scale(near)),
-        direction.scale(far),
-    );
-    let root = clamped.dot(clamped).sqrt();
-    let n = clamped.scale(one / root);
-    let d = root * inverse_scale;
+    // (The distance and the unit direction as the kernel takes them, as `solve` hands them.)
+    let clamped = (far - target_distance).select((target_distance - near).select(target_distance, near), far);
+    let n = direction;
+    let d = clamped * inverse_scale;
     require(d - constant(2.0 * Into::<f64>::into(ScalarOf::<L>::ZERO_WRIST)));
     require(n.x.abs().max(n.y.abs()) - axis);
     if !common {
@@ -402,8 +398,8 @@ fn chunk<'a, L: Lanes, J: BatchJob>(jobs: &'a [J], start: usize, padded: &'a mut
 }
 
 /// True when `validate` certainly accepts every lane's job (false says nothing): finite
-/// numbers, a unit mid axis, and lengths, the start joint's determinant and the hinge's image
-/// well inside the ranges the checks accept (squared: no square root).
+/// numbers, a unit mid axis, and lengths, the start joint's determinant and columns and the
+/// hinge's image well inside the ranges the checks accept (squared: no square root).
 #[inline(always)]
 fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
     let constant = |value: f64| L::from_f64(value);
@@ -420,7 +416,8 @@ fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
     let (upper, lower) = (m.sub(s), e.sub(m));
     let (upper, lower) = (upper.dot(upper), lower.dot(lower));
     let hinge = mid.transform(mid_axis);
-    for size in [upper, lower, hinge.dot(hinge), start.determinant().abs()] {
+    let (x, y, z) = (start.x.dot(start.x), start.y.dot(start.y), start.z.dot(start.z));
+    for size in [upper, lower, hinge.dot(hinge), start.determinant().abs(), x, y, z] {
         require(size - constant(1e-30));
         require(constant(1e30) - size);
     }
