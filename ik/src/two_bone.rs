@@ -287,7 +287,7 @@ macro_rules! two_bone {
             /// (not bit for bit: the lanes build the chain's frame quaternion without
             /// branches); a chunk with a job the lanes leave to `solve` (a weight below 1, a pole
             /// along the target line, a target at the start joint or next to the kernel's Z
-            /// axis, a skewed hinge, a mid joint turning by nearly half a turn) is solved by it.
+            /// axis, a skewed hinge) is solved by it.
             ///
             /// On an error nothing is written and the lowest index that fails is returned with
             /// its error: every job is checked first, and a job that passes the checks is

@@ -5,8 +5,8 @@
 //! registers, transposed), solved without a branch per job, and written back. Every chunk is
 //! checked on the lanes first, in a pass of its own, so that nothing is written when a job
 //! fails (`validate` decides wherever the lanes' check is not sure). The cases the scalar solve treats apart — a weight below 1, a target at
-//! the start joint or next to the Z axis, a pole along the target line, a skewed hinge, a
-//! near half turn of the mid joint, an arm that would need prescaling — are not handled on
+//! the start joint or next to the Z axis, a pole along the target line, a skewed hinge, an arm
+//! that would need prescaling — are not handled on
 //! the lanes: a chunk with one of them is solved job by job by `solve` itself. The conditions
 //! that send a chunk there are stricter than the scalar solve's own tests by a margin, so a
 //! lane never takes the common path where `solve` would not.
@@ -315,19 +315,22 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let (qs, qe, _) = solve_arm(d, n.x, n.y, n.z, l1_unit, l2_unit, delta, cos, sin);
     let shoulder = Q { v: V3 { x: qs.e23, y: qs.e31, z: qs.e12 }, w: qs.scalar };
 
-    // The mid correction: from the current opening angle to the solved one.
+    // The mid correction: from the current opening angle φ to the solved one, from half
+    // angles as `solve` builds it (unit as built: no normalisation after the kernel).
     let a = upper.neg();
     let (cos_current, sin_current) = (a.dot(lower), hinge.dot(a.cross(lower)));
     let norm = (cos_current * cos_current + sin_current * sin_current).sqrt();
-    let mut common = (norm - min_positive).all_nonnegative();
+    let common = (norm - min_positive).all_nonnegative();
     let (cos_current, sin_current) = (cos_current / norm, sin_current / norm);
+    // φ/2 from (1 + cos φ, sin φ), or (sin φ, 1 − cos φ) where cos φ < 0.
+    let (c, s) =
+        (cos_current.select(one + cos_current, sin_current), cos_current.select(sin_current, one - cos_current));
+    let inverse = one / (c * c + s * s).sqrt();
+    let (half_cos, half_sin) = (c * inverse, s * inverse);
     let (x, w) = (qe.e23, qe.scalar);
-    let (cos_solved, sin_solved) = (x * x - w * w, constant(2.0) * w * x);
-    let cos_turn = cos_solved * cos_current + sin_solved * sin_current;
-    let sin_turn = sin_solved * cos_current - cos_solved * sin_current;
-    common &= (one + cos_turn - constant(2e-3)).all_nonnegative();
+    let (cos_half_turn, sin_half_turn) = (x * half_cos + w * half_sin, w * half_cos - x * half_sin);
     let mid_axis = mid_axis.scale(one / mid_axis.length());
-    let mid_turn = Q { v: mid_axis.scale(sin_turn), w: one + cos_turn };
+    let mid_turn = Q { v: mid_axis.scale(sin_half_turn), w: cos_half_turn };
 
     // The start correction: the solved shoulder times the current chain's frame, inverted,
     // then in the start joint's local space (the other way round where it mirrors).
@@ -345,7 +348,8 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     if !common {
         return None;
     }
-    let (start, mid) = (canonical(Q { v: local, w: model.w }), canonical(mid_turn));
+    let mid = Q { v: flip_sign_by(mid_turn.v, mid_turn.w), w: mid_turn.w.flip_sign_by(mid_turn.w) };
+    let start = canonical(Q { v: local, w: model.w });
     Some(([start.v.x, start.v.y, start.v.z, start.w], [mid.v.x, mid.v.y, mid.v.z, mid.w], reached))
 }
 
