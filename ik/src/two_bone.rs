@@ -6,6 +6,7 @@
 
 use glam::{DMat4, DQuat, DVec3, DVec4, Mat4, Quat, Vec3, Vec3A, Vec4};
 
+use crate::batch::two_bone::{QUICK_AXIS_SQUARED, QUICK_RATIO_FACTOR, QUICK_SIZE};
 use crate::batch::BatchError;
 use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
 
@@ -378,17 +379,16 @@ macro_rules! two_bone {
                     + (self.mid.x_axis + self.mid.y_axis + self.mid.z_axis + self.mid.w_axis)
                     + (self.end.x_axis + self.end.y_axis + self.end.z_axis + self.end.w_axis)
                     + ($V4::new(t.x, t.y, t.z, p.x) + $V4::new(p.y, p.z, a.x, a.y) + $V4::new(a.z, self.twist, self.soften, self.weight));
-                // |mid_axis| within 1e-3 of 1: its square within [0.998001, 1.002001], less a
-                // margin; lengths, the hinge's image and the determinant far from 0 and from
-                // overflow; min(L1, L2) ≥ MIN_RATIO (L1 + L2) follows from min ≥ 2 MIN_RATIO max.
+                // The lanes' bounds (`QUICK_*`): a unit mid axis; lengths, the hinge's image and
+                // the determinant far from 0 and from overflow; neither bone too short.
                 let sizes = $V4::new(upper_squared, lower_squared, hinge_squared, start_determinant.abs());
                 let axis_squared = a.length_squared();
                 let ratio = $Arm::MIN_RATIO;
                 let certain = (sum * 0.0).cmpeq($V4::ZERO).all()
-                    && (sizes.cmpge($V4::splat(1e-30)) & sizes.cmple($V4::splat(1e30))).all()
-                    && distance_squared <= 1e30
-                    && (0.9981..=1.0019).contains(&axis_squared)
-                    && upper_squared.min(lower_squared) >= 4.01 * ratio * ratio * upper_squared.max(lower_squared);
+                    && (sizes.cmpge($V4::splat(QUICK_SIZE.0 as $t)) & sizes.cmple($V4::splat(QUICK_SIZE.1 as $t))).all()
+                    && distance_squared <= QUICK_SIZE.1 as $t
+                    && (QUICK_AXIS_SQUARED.0 as $t..=QUICK_AXIS_SQUARED.1 as $t).contains(&axis_squared)
+                    && upper_squared.min(lower_squared) >= (QUICK_RATIO_FACTOR as $t) * ratio * ratio * upper_squared.max(lower_squared);
                 if !certain {
                     self.check()?;
                 }

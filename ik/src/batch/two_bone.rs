@@ -401,6 +401,17 @@ fn chunk<'a, L: Lanes, J: BatchJob>(jobs: &'a [J], start: usize, padded: &'a mut
     }
 }
 
+/// The quick checks' bounds, the lanes' ([`certainly_valid`]) and `solve`'s (`TwoBoneIk`'s
+/// `chain`): inside them a job certainly passes the exact checks. |mid_axis| within 1e-3 of
+/// 1 is its square within [0.998001, 1.002001], less a margin.
+pub(crate) const QUICK_AXIS_SQUARED: (f64, f64) = (0.9981, 1.0019);
+/// Squared lengths, the hinge's image and the start joint's determinant (and columns, on the
+/// lanes) far from 0 and from overflow; the target's squared distance below the upper one.
+pub(crate) const QUICK_SIZE: (f64, f64) = (1e-30, 1e30);
+/// min(L1, L2) ≥ MIN_RATIO (L1 + L2) follows from min² ≥ this · MIN_RATIO² · max² (min ≥ 2
+/// MIN_RATIO max, with a margin).
+pub(crate) const QUICK_RATIO_FACTOR: f64 = 4.01;
+
 /// True when `validate` certainly accepts every lane's job (false says nothing): finite
 /// numbers, a unit mid axis, and lengths, the start joint's determinant and columns and the
 /// hinge's image well inside the ranges the checks accept (squared: no square root).
@@ -415,21 +426,21 @@ fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
     let JobLanes { start, s, mid, m, e, target, mid_axis, .. } = JobLanes::at(c);
     // |mid_axis| within 1e-3 of 1: its square within [0.998001, 1.002001], less a margin.
     let axis = mid_axis.dot(mid_axis);
-    require(axis - constant(0.9981));
-    require(constant(1.0019) - axis);
+    require(axis - constant(QUICK_AXIS_SQUARED.0));
+    require(constant(QUICK_AXIS_SQUARED.1) - axis);
     let (upper, lower) = (m.sub(s), e.sub(m));
     let (upper, lower) = (upper.dot(upper), lower.dot(lower));
     let hinge = mid.transform(mid_axis);
     let (x, y, z) = (start.x.dot(start.x), start.y.dot(start.y), start.z.dot(start.z));
     for size in [upper, lower, hinge.dot(hinge), start.determinant().abs(), x, y, z] {
-        require(size - constant(1e-30));
-        require(constant(1e30) - size);
+        require(size - constant(QUICK_SIZE.0));
+        require(constant(QUICK_SIZE.1) - size);
     }
     // min(L1, L2) ≥ MIN_RATIO (L1 + L2) follows from min ≥ 2 MIN_RATIO max.
     let ratio: f64 = ScalarOf::<L>::MIN_RATIO.into();
-    require(upper.min(lower) - constant(4.01 * ratio * ratio) * upper.max(lower));
+    require(upper.min(lower) - constant(QUICK_RATIO_FACTOR * ratio * ratio) * upper.max(lower));
     let reach = target.sub(s);
-    require(constant(1e30) - reach.dot(reach));
+    require(constant(QUICK_SIZE.1) - reach.dot(reach));
     valid
 }
 
