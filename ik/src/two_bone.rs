@@ -361,7 +361,10 @@ macro_rules! two_bone {
             /// (the bones, their lengths, the hinge, the target), so that it is computed once.
             /// A quick test that the job is certainly valid first: its numbers finite and the
             /// squares of its sizes well inside the ranges the exact checks accept (squared:
-            /// no square root); the exact checks only where it is not sure.
+            /// no square root); the exact checks only where it is not sure. One check is left
+            /// to where the solve computes what it tests, the start joint's columns' lengths
+            /// ([`Self::check_start_columns`], the exact checks' last, so that a job with
+            /// several faults gets the same error either way).
             #[inline(always)]
             fn chain(&self) -> Result<Chain, IkError> {
                 let (s, m, e) = ($point(self.start.w_axis), $point(self.mid.w_axis), $point(self.end.w_axis));
