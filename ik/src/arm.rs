@@ -214,18 +214,12 @@ impl<T: Precision> ArmOf<T> {
         // Rotations do not depend on the scale: solving in units of L1 + L2 keeps every
         // square of the expansion far from overflow and underflow, whatever the units.
         // (The same arithmetic as `solve_many`'s lanes, so both give the same poses.)
-        let UnitArm { inverse_scale, prescale, .. } = self.unit;
         // |pw|² is the one `solve`'s check computed (LLVM shares it); the direction
         // needs no scaling, the distance one multiplication. A square that overflows
         // gives n = 0 and one that underflows d = 0: both leave for `solve_rare`.
         let root = dot(pw, pw).sqrt();
         let n = scaled(pw, T::from_f64(1.0) / root);
-        let d = root * inverse_scale;
-        // The rare cases leave by a branch, not by selects that every solve would wait for.
-        if prescale != T::from_f64(1.0) || d < T::ZERO_WRIST || (n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS) {
-            return self.solve_rare(pw, sin_cos);
-        }
-        self.kernel(d, n, sin_cos, false)
+        self.kernel_unless_rare(root * self.unit.inverse_scale, n, || pw, sin_cos)
     }
 
     /// [`Self::solve_reachable_sin_cos`] for the target `distance · n`, with `n` unit (to
@@ -233,10 +227,20 @@ impl<T: Precision> ArmOf<T> {
     /// before the kernel where the caller knows both.
     #[inline(always)]
     pub(crate) fn solve_along(&self, distance: T, n: [T; 3], sin_cos: (T, T)) -> Quaternions<T> {
-        let UnitArm { inverse_scale, prescale, .. } = self.unit;
-        let d = distance * inverse_scale;
-        if prescale != T::from_f64(1.0) || d < T::ZERO_WRIST || (n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS) {
-            return self.solve_rare(scaled(n, distance), sin_cos);
+        self.kernel_unless_rare(distance * self.unit.inverse_scale, n, || scaled(n, distance), sin_cos)
+    }
+
+    /// The kernel for the distance `d` (units of `L1 + L2`) and the unit direction `n` of the
+    /// target `pw()`, or [`Self::solve_rare`] for it where a rare case applies. The rare cases
+    /// leave by a branch, not by selects that every solve would wait for (and only there is
+    /// the target made).
+    #[inline(always)]
+    fn kernel_unless_rare(&self, d: T, n: [T; 3], pw: impl FnOnce() -> [T; 3], sin_cos: (T, T)) -> Quaternions<T> {
+        if self.unit.prescale != T::from_f64(1.0)
+            || d < T::ZERO_WRIST
+            || (n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS)
+        {
+            return self.solve_rare(pw(), sin_cos);
         }
         self.kernel(d, n, sin_cos, false)
     }

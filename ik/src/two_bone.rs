@@ -6,7 +6,7 @@
 
 use glam::{DMat4, DQuat, DVec3, DVec4, Mat4, Quat, Vec3, Vec3A, Vec4};
 
-use crate::batch::two_bone::{QUICK_AXIS_SQUARED, QUICK_RATIO_FACTOR, QUICK_SIZE};
+use crate::batch::two_bone::{half_angle, mid_half_turn, QUICK_AXIS_SQUARED, QUICK_RATIO_FACTOR, QUICK_SIZE};
 use crate::batch::BatchError;
 use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
 
@@ -123,7 +123,7 @@ macro_rules! two_bone {
             pub fn solve_limited(&self, limits: &$Limits, frame: $Quat) -> Result<$Correction, IkError> {
                 let chain = self.chain()?;
                 // Before the limits' errors, as `solve` would find it (see `check`).
-                self.check_start_columns(self.start_column_squares())?;
+                check_start_columns(column_squares(self.start_rows()))?;
                 if !frame.is_finite() {
                     return Err(IkError::NonFinite);
                 }
@@ -138,7 +138,7 @@ macro_rules! two_bone {
             #[inline]
             fn solve_within(&self, chain: &Chain, limited: Option<(&$Limits, $Quat)>) -> Result<$Correction, IkError> {
                 if self.weight <= 0.0 {
-                    self.check_start_columns(self.start_column_squares())?;
+                    check_start_columns(column_squares(self.start_rows()))?;
                     return Ok($Correction { start: $Quat::IDENTITY, mid: $Quat::IDENTITY, reached: false });
                 }
                 let Chain { upper, lower, l1, l2, hinge, start_determinant, mut to_target, distance } = *chain;
@@ -215,14 +215,13 @@ macro_rules! two_bone {
 
                 // The mid correction: a turn about the hinge from the current opening angle φ
                 // to the solved one ψ = π − bend, by Δ = ψ − φ, built from the cosines and sines
-                // of the half angles (no angle): the unit quaternion (sin(Δ/2) axis, cos(Δ/2)),
-                // with Δ/2 = π/2 − (bend/2 + φ/2). The solved elbow is from_rotation_x(bend), so
-                // its (x, w) are bend/2's (sin, cos): after the kernel, two products and a sum.
+                // of the half angles (no angle): the unit quaternion (sin(Δ/2) axis, cos(Δ/2)).
+                // φ between the bones, about the hinge (0 where that is undefined).
                 let (a, b) = (-upper, lower);
                 let (cos_current, sin_current) = (a.dot(b), hinge.dot(a.cross(b)));
-                let (half_cos, half_sin) = half_angle(cos_current, sin_current);
-                let (x, w) = (pose.elbow.x, pose.elbow.w);
-                let (cos_half_turn, sin_half_turn) = (x * half_cos + w * half_sin, w * half_cos - x * half_sin);
+                let norm = (cos_current * cos_current + sin_current * sin_current).sqrt();
+                let half = if norm > 0.0 { half_angle(cos_current / norm, sin_current / norm) } else { (1.0, 0.0) };
+                let (cos_half_turn, sin_half_turn) = mid_half_turn(half, pose.elbow.x, pose.elbow.w);
                 let mid = {
                     let v = self.mid_axis.normalize() * sin_half_turn;
                     $Quat::from_xyzw(v.x, v.y, v.z, cos_half_turn)
@@ -263,11 +262,11 @@ macro_rules! two_bone {
                 // give Oᵀ v and the columns' lengths at once (four lanes).
                 let v = $V::from(model.xyz());
                 let v = if start_determinant < 0.0 { -v } else { v };
-                let rows = self.start.transpose();
-                let (x_row, y_row, z_row) = ($point(rows.x_axis), $point(rows.y_axis), $point(rows.z_axis));
-                let column_squares = x_row * x_row + y_row * y_row + z_row * z_row;
+                let rows = self.start_rows();
+                let [x_row, y_row, z_row] = rows;
+                let column_squares = column_squares(rows);
                 // The one check the quick one leaves to here (the exact checks make it last).
-                self.check_start_columns(column_squares)?;
+                check_start_columns(column_squares)?;
                 let products = x_row * v.x + y_row * v.y + z_row * v.z;
                 let local = products / column_squares.sqrt();
                 let start = $Quat::from_xyzw(local.x, local.y, local.z, model.w);
@@ -363,7 +362,7 @@ macro_rules! two_bone {
             /// squares of its sizes well inside the ranges the exact checks accept (squared:
             /// no square root); the exact checks only where it is not sure. One check is left
             /// to where the solve computes what it tests, the start joint's columns' lengths
-            /// ([`Self::check_start_columns`], the exact checks' last, so that a job with
+            /// ([`check_start_columns`], the exact checks' last, so that a job with
             /// several faults gets the same error either way).
             #[inline(always)]
             fn chain(&self) -> Result<Chain, IkError> {
@@ -447,28 +446,33 @@ macro_rules! two_bone {
                 }
                 // Last, as the solve tests it where it reads them (the quick check does not):
                 // the start joint's columns' lengths, which the solve divides by.
-                self.check_start_columns(self.start_column_squares())
+                check_start_columns(column_squares(self.start_rows()))
             }
 
-            /// The squared lengths of the start joint's first three columns, as one vector
-            /// operation on the rows of its 3×3 part.
+            /// The rows of the start joint's 3×3 part (its transpose's product with a vector
+            /// and its columns' squared lengths are vector operations on them).
             #[inline(always)]
-            fn start_column_squares(&self) -> $V {
+            fn start_rows(&self) -> [$V; 3] {
                 let rows = self.start.transpose();
-                let (x_row, y_row, z_row) = ($point(rows.x_axis), $point(rows.y_axis), $point(rows.z_axis));
-                x_row * x_row + y_row * y_row + z_row * z_row
+                [$point(rows.x_axis), $point(rows.y_axis), $point(rows.z_axis)]
             }
+        }
 
-            /// [`IkError::DegenerateBone`] unless the start joint's columns' squared lengths are
-            /// normal numbers (not 0 or overflowed: their square roots are divided by).
-            #[inline(always)]
-            fn check_start_columns(&self, column_squares: $V) -> Result<(), IkError> {
-                let readable = column_squares.cmpge($V::splat(<$t>::MIN_POSITIVE)) & column_squares.cmple($V::splat(<$t>::MAX));
-                if readable.all() {
-                    Ok(())
-                } else {
-                    Err(IkError::DegenerateBone)
-                }
+        /// The squared lengths of a 3×3 matrix's columns, from its rows.
+        #[inline(always)]
+        fn column_squares([x_row, y_row, z_row]: [$V; 3]) -> $V {
+            x_row * x_row + y_row * y_row + z_row * z_row
+        }
+
+        /// [`IkError::DegenerateBone`] unless the start joint's columns' squared lengths are
+        /// normal numbers (not 0 or overflowed: their square roots are divided by).
+        #[inline(always)]
+        fn check_start_columns(column_squares: $V) -> Result<(), IkError> {
+            let readable = column_squares.cmpge($V::splat(<$t>::MIN_POSITIVE)) & column_squares.cmple($V::splat(<$t>::MAX));
+            if readable.all() {
+                Ok(())
+            } else {
+                Err(IkError::DegenerateBone)
             }
         }
 
@@ -526,23 +530,6 @@ macro_rules! two_bone {
             #[inline(always)]
             fn correction(start: [$t; 4], mid: [$t; 4], reached: bool) -> $Correction {
                 $Correction { start: $Quat::from_array(start), mid: $Quat::from_array(mid), reached }
-            }
-        }
-
-        /// The cosine and sine of half the angle whose cosine and sine are proportional to
-        /// `(cos, sin)` (not both 0; else the angle is 0): the direction of `(1 + cos, sin)`,
-        /// or of `(sin, 1 − cos)` (the same, or its negative: the same rotation) where the
-        /// cosine is negative, so that neither is a difference of nearly equal numbers.
-        #[inline(always)]
-        fn half_angle(cos: $t, sin: $t) -> ($t, $t) {
-            let norm = (cos * cos + sin * sin).sqrt();
-            if norm > 0.0 {
-                let (cos, sin) = (cos / norm, sin / norm);
-                let (c, s) = if cos >= 0.0 { (1.0 + cos, sin) } else { (sin, 1.0 - cos) };
-                let inverse = 1.0 / (c * c + s * s).sqrt();
-                (c * inverse, s * inverse)
-            } else {
-                (1.0, 0.0)
             }
         }
 

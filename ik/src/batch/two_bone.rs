@@ -219,7 +219,35 @@ fn flip_sign_by<L: Lanes>(v: V3<L>, sign: L) -> V3<L> {
 #[inline(always)]
 fn canonical<L: Lanes>(q: Q<L>) -> Q<L> {
     let inverse = L::from_f64(1.0) / (q.v.dot(q.v) + q.w * q.w).sqrt();
-    Q { v: flip_sign_by(q.v.scale(inverse), q.w), w: (q.w * inverse).flip_sign_by(q.w) }
+    with_positive_w(Q { v: q.v.scale(inverse), w: q.w * inverse })
+}
+
+/// `q` or `−q`, whichever has `w ≥ 0` (every sign flipped with `w`'s).
+#[inline(always)]
+fn with_positive_w<L: Lanes>(q: Q<L>) -> Q<L> {
+    Q { v: flip_sign_by(q.v, q.w), w: q.w.flip_sign_by(q.w) }
+}
+
+/// The cosine and sine of half the angle whose unit cosine and sine are given: the direction
+/// of `(1 + cos, sin)`, or of `(sin, 1 − cos)` (the same, or its negative: the same rotation)
+/// where the cosine is negative, so that neither is a difference of nearly equal numbers.
+/// `solve`'s and the lanes' mid correction alike ([`mid_half_turn`]).
+#[inline(always)]
+pub(crate) fn half_angle<T: Scalar>(cos: T, sin: T) -> (T, T) {
+    let one = T::from_f64(1.0);
+    let (c, s) = (cos.select(one + cos, sin), cos.select(sin, one - cos));
+    let inverse = one / (c * c + s * s).sqrt();
+    (c * inverse, s * inverse)
+}
+
+/// The mid correction's half turn `(cos, sin)` of `Δ/2`, `solve`'s and the lanes' alike: from
+/// the current opening angle φ (the half angle `(half_cos, half_sin)` of φ, [`half_angle`])
+/// to the solved one `π − bend`, where `(x, w)` are the solved elbow's
+/// (`from_rotation_x(bend)`: bend/2's sine and cosine). `Δ/2 = π/2 − (bend/2 + φ/2)`: after
+/// the kernel, two products and a sum each.
+#[inline(always)]
+pub(crate) fn mid_half_turn<T: Scalar>((half_cos, half_sin): (T, T), x: T, w: T) -> (T, T) {
+    (x * half_cos + w * half_sin, w * half_cos - x * half_sin)
 }
 
 /// One chunk's jobs solved on the lanes: the corrections' `(x, y, z, w)` columns and the
@@ -321,14 +349,8 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let (cos_current, sin_current) = (a.dot(lower), hinge.dot(a.cross(lower)));
     let norm = (cos_current * cos_current + sin_current * sin_current).sqrt();
     let common = (norm - min_positive).all_nonnegative();
-    let (cos_current, sin_current) = (cos_current / norm, sin_current / norm);
-    // φ/2 from (1 + cos φ, sin φ), or (sin φ, 1 − cos φ) where cos φ < 0.
-    let (c, s) =
-        (cos_current.select(one + cos_current, sin_current), cos_current.select(sin_current, one - cos_current));
-    let inverse = one / (c * c + s * s).sqrt();
-    let (half_cos, half_sin) = (c * inverse, s * inverse);
-    let (x, w) = (qe.e23, qe.scalar);
-    let (cos_half_turn, sin_half_turn) = (x * half_cos + w * half_sin, w * half_cos - x * half_sin);
+    let (cos_half_turn, sin_half_turn) =
+        mid_half_turn(half_angle(cos_current / norm, sin_current / norm), qe.e23, qe.scalar);
     let mid_axis = mid_axis.scale(one / mid_axis.length());
     let mid_turn = Q { v: mid_axis.scale(sin_half_turn), w: cos_half_turn };
 
@@ -348,8 +370,7 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     if !common {
         return None;
     }
-    let mid = Q { v: flip_sign_by(mid_turn.v, mid_turn.w), w: mid_turn.w.flip_sign_by(mid_turn.w) };
-    let start = canonical(Q { v: local, w: model.w });
+    let (start, mid) = (canonical(Q { v: local, w: model.w }), with_positive_w(mid_turn));
     Some(([start.v.x, start.v.y, start.v.z, start.w], [mid.v.x, mid.v.y, mid.v.z, mid.w], reached))
 }
 
