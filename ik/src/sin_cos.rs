@@ -5,7 +5,8 @@
 //! no vector register). These are `wide`'s algorithms (Agner Fog's vector class library: the
 //! angle reduced by π/2 in three parts, then minimax polynomials on [−π/4, π/4]), written on
 //! one scalar with the same operations in the same order — so the f32 one is bit for bit the
-//! batch's lanes (tested), and `solve` and `solve_many` give the same poses. They are accurate
+//! batch's lanes (tested), and `solve` and `solve_many` give the same poses. The sine's and
+//! the cosine's polynomials run side by side in two lanes of an SSE register. They are accurate
 //! to a few ulp of the angle's magnitude for `|angle| ≤ LIMIT`; the solver calls the standard
 //! library beyond it (a branch that real swivel angles never take).
 
@@ -46,16 +47,26 @@ pub(crate) fn sin_cos_f32(angle: f32) -> (f32, f32) {
     let x = x - y * p2;
     let x = x - y * p3;
     let x2 = x * x;
-    // c0 + c1 x2 + c2 x2², as wide's polynomial_2.
-    let polynomial = |[c0, c1, c2]: [f32; 3]| (x2 * x2) * c2 + (x2 * c1 + c0);
-    let sine = polynomial(F32_SINE) * (x * x2) + x;
-    let cosine = polynomial(F32_COSINE) * (x2 * x2) + (1.0 - 0.5 * x2);
+    let (sine, cosine) = polynomials_f32(x, x2);
     let (sine, cosine) = if quadrant & 1 == 1 { (cosine, sine) } else { (sine, cosine) };
     // The signs follow the quadrant (and the angle's).
     let sine_sign = ((quadrant as u32) << 30) ^ angle.to_bits();
     let sine = f32::from_bits(sine.to_bits() ^ (sine_sign & 0x8000_0000));
     let cosine_sign = ((quadrant.wrapping_add(1) & 2) as u32) << 30;
     (sine, f32::from_bits(cosine.to_bits() ^ cosine_sign))
+}
+
+/// [`polynomials_f64`] for f32 (lanes 0 and 1 of `wide`'s `f32x4`; f32 solve 30.3 → 29.8 ns).
+#[inline(always)]
+fn polynomials_f32(x: f32, x2: f32) -> (f32, f32) {
+    use wide::f32x4;
+    let c = |k: usize| f32x4::from([F32_SINE[k], F32_COSINE[k], 0.0, 0.0]);
+    let z = f32x4::splat(x2);
+    // c0 + c1 x2 + c2 x2², as wide's polynomial_2.
+    let polynomial = (z * z) * c(2) + (z * c(1) + c(0));
+    let factor = f32x4::from([x * x2, x2 * x2, 0.0, 0.0]);
+    let [sine, cosine, _, _] = (polynomial * factor + f32x4::from([x, 1.0 - 0.5 * x2, 0.0, 0.0])).to_array();
+    (sine, cosine)
 }
 
 /// Up to where [`sin_cos_f32`] is used (2¹³: its three-part reduction is exact far beyond).
@@ -103,19 +114,29 @@ pub(crate) fn sin_cos_f64(angle: f64) -> (f64, f64) {
     let x = x - y * p2;
     let x = x - y * p3;
     let x2 = x * x;
-    // In x2, as wide's polynomial_5: (c3 z + c2) z² + ((c5 z + c4) z⁴ + (c1 z + c0)).
-    let polynomial = |c: [f64; 6]| {
-        let (z2, z4) = (x2 * x2, (x2 * x2) * (x2 * x2));
-        (c[3] * x2 + c[2]) * z2 + ((c[5] * x2 + c[4]) * z4 + (c[1] * x2 + c[0]))
-    };
-    let (sine, cosine) = (polynomial(F64_SINE), polynomial(F64_COSINE));
-    let sine = (x * x2) * sine + x;
-    let cosine = (x2 * x2) * cosine + (1.0 - x2 * 0.5);
+    let (sine, cosine) = polynomials_f64(x, x2);
     let (sine, cosine) = if quadrant & 1 == 1 { (cosine, sine) } else { (sine, cosine) };
     let sine_sign = ((quadrant as u64) << 62) ^ angle.to_bits();
     let sine = f64::from_bits(sine.to_bits() ^ (sine_sign & 0x8000_0000_0000_0000));
     let cosine_sign = ((quadrant.wrapping_add(1) & 2) as u64) << 62;
     (sine, f64::from_bits(cosine.to_bits() ^ cosine_sign))
+}
+
+/// The sine and cosine of the reduced angle `x` (`x2 = x²`) by their polynomials, side by side
+/// in the two lanes of an SSE register (`wide`'s `f64x2`; plain numbers on other targets):
+/// half the multiplications and additions of two scalar evaluations (f64 solve 38.8 → 36.3
+/// ns), each lane the same operations in the same order as one, so the same bits as the
+/// batch's lanes.
+#[inline(always)]
+fn polynomials_f64(x: f64, x2: f64) -> (f64, f64) {
+    use wide::f64x2;
+    let c = |k: usize| f64x2::from([F64_SINE[k], F64_COSINE[k]]);
+    let z = f64x2::splat(x2);
+    let (z2, z4) = (z * z, (z * z) * (z * z));
+    // In x2, as wide's polynomial_5: (c3 z + c2) z² + ((c5 z + c4) z⁴ + (c1 z + c0)).
+    let polynomial = (c(3) * z + c(2)) * z2 + ((c(5) * z + c(4)) * z4 + (c(1) * z + c(0)));
+    let [sine, cosine] = (f64x2::from([x * x2, x2 * x2]) * polynomial + f64x2::from([x, 1.0 - x2 * 0.5])).to_array();
+    (sine, cosine)
 }
 
 /// Up to where [`sin_cos_f64`] is used.
