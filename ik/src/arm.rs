@@ -141,12 +141,21 @@ impl<T: Precision> ArmOf<T> {
         ((self.l1 - self.l2).abs(), self.l1 + self.l2)
     }
 
-    /// True when [`Self::check`] certainly accepts the target: finite and
-    /// `inside ≤ |pw|² ≤ outside` (NaN fails both comparisons). False says nothing.
+    /// True when [`Self::check`] certainly accepts the target: `inside ≤ |pw|² ≤ outside`
+    /// (NaN fails both comparisons) and `|swivel| ≤ SIN_COS_LIMIT` (finite, and within the
+    /// polynomials' range, so [`Self::solve_certainly_valid`] needs no other test). False says
+    /// nothing.
     #[inline(always)]
     pub(crate) fn certainly_valid(&self, pw: [T; 3], swivel: T) -> bool {
         let squared = dot(pw, pw);
-        squared >= self.unit.inside && squared <= self.unit.outside && swivel.is_finite()
+        squared >= self.unit.inside && squared <= self.unit.outside && swivel.abs() <= T::SIN_COS_LIMIT
+    }
+
+    /// [`Self::solve_reachable`] for a target [`Self::certainly_valid`] accepted: the swivel's
+    /// sine and cosine by the polynomials, without the branch to the standard library's.
+    #[inline(always)]
+    pub(crate) fn solve_certainly_valid(&self, pw: [T; 3], swivel: T) -> Quaternions<T> {
+        self.solve_reachable_sin_cos(pw, swivel.swivel_sin_cos_within_limit())
     }
 
     /// Checks a target as `solve` does: finite and within the (tolerant) shell.

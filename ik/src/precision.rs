@@ -28,6 +28,8 @@ pub(crate) trait Precision: Scalar + PartialOrd + Default + Into<f64> + core::fm
     /// The sine and cosine: the polynomials the batch's lanes use (no library call, nothing
     /// spilled around one) up to [`Self::SIN_COS_LIMIT`], the standard library beyond.
     fn swivel_sin_cos(self) -> (Self, Self);
+    /// [`Self::swivel_sin_cos`] for `|self| ≤ SIN_COS_LIMIT`: the polynomials, no branch.
+    fn swivel_sin_cos_within_limit(self) -> (Self, Self);
 }
 
 macro_rules! precision {
@@ -56,6 +58,10 @@ macro_rules! precision {
                 } else {
                     self.sin_cos()
                 }
+            }
+            #[inline(always)]
+            fn swivel_sin_cos_within_limit(self) -> (Self, Self) {
+                $sin_cos(self)
             }
         }
     };

@@ -183,9 +183,19 @@ macro_rules! arm_solver {
             /// ```
             #[inline]
             pub fn solve(&self, pw: $Vec3, swivel: $t) -> Result<$Pose, IkError> {
-                if !self.certainly_valid(pw, swivel) {
-                    self.check(pw, swivel)?;
+                if self.certainly_valid(pw, swivel) {
+                    return Ok(pose_of(self.arm.solve_certainly_valid(pw.to_array(), swivel)));
                 }
+                self.solve_checked(pw, swivel)
+            }
+
+            /// [`Self::solve`] for a target the quick test is not sure of: the exact checks,
+            /// then the solve (out of line, so the common path keeps no copy of the target
+            /// for them).
+            #[cold]
+            #[inline(never)]
+            fn solve_checked(&self, pw: $Vec3, swivel: $t) -> Result<$Pose, IkError> {
+                self.check(pw, swivel)?;
                 Ok(self.solve_reachable(pw, swivel))
             }
 

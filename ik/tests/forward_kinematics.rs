@@ -145,3 +145,36 @@ fn swivel_zero_puts_the_elbow_towards_plus_z_and_positive_swivel_turns_right_han
     // A quarter turn right-handed about n takes `up` to n × up.
     assert!(centre_to(PI / 2.0).abs_diff_eq(n.cross(up), 1e-12));
 }
+
+/// A swivel of any finite size is its angle modulo 2π, on both sides of the size where the
+/// solver's own sine and cosine give way to the standard library's (8192 in f32, 1e6 in f64)
+/// and far beyond, in `solve` and in a batch.
+#[test]
+fn swivels_of_any_size_are_their_angle_modulo_a_turn() {
+    let pw = DVec3::new(1.1, -0.7, 1.3);
+    let arm64 = DArm::new(1.4, 1.3).unwrap();
+    let arm32 = Arm::new(1.4, 1.3).unwrap();
+    let turns = |swivel: f64| {
+        let (sin, cos) = swivel.sin_cos();
+        sin.atan2(cos)
+    };
+    for swivel in [8191.9f64, 8192.0, 8192.1, 1e5, 999_999.9, 1e6, 1.0e6 + 0.1, 3e7, 1e30, -1e30, f64::MAX] {
+        let expected = arm64.solve(pw, turns(swivel)).unwrap();
+        let pose = arm64.solve(pw, swivel).unwrap();
+        assert!(pose.shoulder.abs_diff_eq(expected.shoulder, 1e-12), "f64 {swivel}: {pose:?} {expected:?}");
+        assert_eq!(pose.elbow, expected.elbow);
+        let mut many = [pose; 3];
+        arm64.solve_many(&[pw; 3], &[swivel; 3], &mut many).unwrap();
+        assert_eq!(many, [pose; 3], "f64 batch {swivel}");
+        // f32: the angle of the f32 number.
+        let swivel32 = swivel as f32;
+        if swivel32.is_finite() {
+            let expected = arm32.solve(pw.as_vec3(), turns(swivel32 as f64) as f32).unwrap();
+            let pose = arm32.solve(pw.as_vec3(), swivel32).unwrap();
+            assert!(pose.shoulder.abs_diff_eq(expected.shoulder, 1e-5), "f32 {swivel}: {pose:?} {expected:?}");
+            let mut many = [pose; 17];
+            arm32.solve_many(&[pw.as_vec3(); 17], &[swivel32; 17], &mut many).unwrap();
+            assert!(many.iter().all(|m| m.shoulder.abs_diff_eq(pose.shoulder, 1e-6)), "f32 batch {swivel}");
+        }
+    }
+}
