@@ -19,29 +19,33 @@ pub(crate) const F32_SINE: [f32; 3] = [-1.666_665_5e-1, 8.332_161e-3, -1.951_529
 /// The f32 cosine's (`cos x = 1 − x²/2 + x⁴ p(x²)`).
 pub(crate) const F32_COSINE: [f32; 3] = [4.166_664_6e-2, -1.388_731_6e-3, 2.443_315_7e-5];
 
-/// `v.round_ties_even()` for `0 ≤ v < 2²³`, without a call: the default x86-64 target has no
-/// rounding instruction (SSE4.1), so `round_ties_even` is a call into libm's `rintf`, across
-/// which every live value is spilled. Adding 2²³ leaves no fraction bits, and the addition
-/// rounds to nearest, ties to even, as `round_ties_even` does.
+/// `v.round_ties_even()` for `0 ≤ v < 2²³`, without a call, and the same as an integer: the
+/// default x86-64 target has no rounding instruction (SSE4.1), so `round_ties_even` is a call
+/// into libm's `rintf`, across which every live value is spilled. Adding 2²³ leaves no
+/// fraction bits, and the addition rounds to nearest, ties to even, as `round_ties_even` does;
+/// the sum's mantissa is then the integer (read from the bits, not by a saturating
+/// conversion's compare and selects).
 #[inline(always)]
-fn nearest_f32(v: f32) -> f32 {
+fn nearest_f32(v: f32) -> (f32, i32) {
     const SHIFT: f32 = 8_388_608.0; // 2²³
-    (v + SHIFT) - SHIFT
+    let shifted = v + SHIFT;
+    (shifted - SHIFT, (shifted.to_bits() & 0x7f_ffff) as i32)
 }
 
-/// `v.round_ties_even()` for `0 ≤ v < 2⁵²`, without a call (see [`nearest_f32`]).
+/// `v.round_ties_even()` for `0 ≤ v < 2⁵²`, and as an integer, without a call (see
+/// [`nearest_f32`]).
 #[inline(always)]
-fn nearest_f64(v: f64) -> f64 {
+fn nearest_f64(v: f64) -> (f64, i64) {
     const SHIFT: f64 = 4_503_599_627_370_496.0; // 2⁵²
-    (v + SHIFT) - SHIFT
+    let shifted = v + SHIFT;
+    (shifted - SHIFT, (shifted.to_bits() & 0xf_ffff_ffff_ffff) as i64)
 }
 
 /// The f32 sine and cosine of `angle` for `|angle| ≤ F32_LIMIT`.
 #[inline(always)]
 pub(crate) fn sin_cos_f32(angle: f32) -> (f32, f32) {
     let magnitude = angle.abs();
-    let y = nearest_f32(magnitude * (2.0 / core::f32::consts::PI));
-    let quadrant = y as i32;
+    let (y, quadrant) = nearest_f32(magnitude * (2.0 / core::f32::consts::PI));
     let [p1, p2, p3] = F32_REDUCTION;
     let x = magnitude - y * p1;
     let x = x - y * p2;
@@ -107,8 +111,7 @@ pub(crate) const F64_COSINE: [f64; 6] = [
 #[inline(always)]
 pub(crate) fn sin_cos_f64(angle: f64) -> (f64, f64) {
     let magnitude = angle.abs();
-    let y = nearest_f64(magnitude * (2.0 / core::f64::consts::PI));
-    let quadrant = y as i64;
+    let (y, quadrant) = nearest_f64(magnitude * (2.0 / core::f64::consts::PI));
     let [p1, p2, p3] = F64_REDUCTION;
     let x = magnitude - y * p1;
     let x = x - y * p2;
@@ -180,13 +183,17 @@ mod tests {
         let quadrants = |limit: f64| (limit * 2.0 / core::f64::consts::PI).ceil();
         for i in 0..=(2.0 * quadrants(F32_LIMIT as f64)) as u32 * 4 {
             for v in [i as f32 * 0.25, i as f32 * 0.25 + 1e-3, (i as f32 * 0.25 - 1e-3).max(0.0)] {
-                assert_eq!(nearest_f32(v).to_bits(), v.round_ties_even().to_bits(), "{v}");
+                let (rounded, integer) = nearest_f32(v);
+                assert_eq!(rounded.to_bits(), v.round_ties_even().to_bits(), "{v}");
+                assert_eq!(integer, v.round_ties_even() as i32, "{v}");
             }
         }
         for i in 0..=200_000u64 {
             let v = i as f64 * quadrants(F64_LIMIT) / 100_000.0;
             for v in [v, (i / 2) as f64 + 0.5, v.next_up(), v.next_down().max(0.0)] {
-                assert_eq!(nearest_f64(v).to_bits(), v.round_ties_even().to_bits(), "{v}");
+                let (rounded, integer) = nearest_f64(v);
+                assert_eq!(rounded.to_bits(), v.round_ties_even().to_bits(), "{v}");
+                assert_eq!(integer, v.round_ties_even() as i64, "{v}");
             }
         }
     }
