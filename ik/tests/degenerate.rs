@@ -180,6 +180,50 @@ fn wrist_at_the_shoulder_with_equal_lengths() {
     }
 }
 
+/// Around the distance below which `solve`'s quick accept leaves a target to the exact path
+/// (twice the wrist-at-the-shoulder distance, `1e-13` of `L1 + L2` in f64 and `1e-7` in f32),
+/// for equal lengths at any scale: solved on both sides, forward kinematics closing, the pose
+/// continuous across it.
+#[test]
+fn targets_next_to_the_shoulder_of_an_equal_length_arm_at_any_scale() {
+    for scale in [1e-300, 1e-30, 1.0, 1e30, 1e300] {
+        let arm = DArm::new(scale, scale).unwrap();
+        let reach = 2.0 * scale;
+        for zero_wrist in [1e-13, 1e-7] {
+            for direction in [DVec3::X, DVec3::new(1.0, 2.0, -3.0).normalize(), DVec3::new(-0.6, 0.0, 0.8)] {
+                let at = |k: f64| direction * (k * zero_wrist * reach);
+                // At the shoulder and below the wrist-at-the-shoulder distance: the +Z limit.
+                for k in [0.0, 0.5, 0.999, 1.0] {
+                    let pose = arm.solve(at(k), 0.4).unwrap();
+                    assert!(pose.shoulder.is_finite() && pose.elbow.is_finite(), "{scale} {k}: {pose:?}");
+                }
+                let poses: Vec<DArmPose> = [1.9, 1.999, 2.0, 2.001, 2.1, 4.0]
+                    .map(|k| {
+                        let pose = arm.solve(at(k), 0.4).unwrap();
+                        let (_, wrist) = arm.forward(&pose);
+                        let error = (wrist / reach).distance(at(k) / reach);
+                        assert!(error <= 1e-9, "{scale} {k}: {error:e}");
+                        pose
+                    })
+                    .into();
+                for pair in poses.windows(2) {
+                    assert_close_pose(&pair[0], &pair[1], 1e-6, "across the quick accept's bound");
+                }
+                if (1e-30..=1e30).contains(&scale) {
+                    let arm32 = Arm::new(scale as f32, scale as f32).unwrap();
+                    for k in [0.0, 0.5, 1.0, 1.9, 2.0, 2.1, 4.0] {
+                        let pw = at(k).as_vec3();
+                        let pose = arm32.solve(pw, 0.4).unwrap();
+                        let (_, wrist) = arm32.forward(&pose);
+                        let error = (wrist / reach as f32).distance(pw / reach as f32);
+                        assert!(error <= 1e-5, "f32 {scale} {k}: {error:e}");
+                    }
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn targets_just_outside_the_shell_within_the_tolerance_are_solved_on_it() {
     let arm = arm();
