@@ -40,13 +40,12 @@ impl<T: Precision> UnitArm<T> {
         // Half the tolerance, so rounding in |pw|² cannot accept what `check` rejects;
         // a square that under- or overflows is left to `check` too.
         let slack = constant(0.5) * T::TOLERANCE * max;
-        let lower = min - slack;
-        let inside = if lower > constant(0.0) { lower * lower } else { constant(0.0) };
-        // Twice the wrist-at-the-shoulder distance, and a square that does not underflow: an
-        // accepted target is neither at the shoulder (`ZERO_WRIST`) nor one whose |pw|²
-        // says nothing, so the accepted path tests neither.
-        let zero_wrist = constant(2.0) * T::ZERO_WRIST * max;
-        let inside = inside.max(zero_wrist * zero_wrist).max(T::MIN_POSITIVE);
+        // At least twice the wrist-at-the-shoulder distance, and a square that does not
+        // underflow: an accepted target is neither at the shoulder (`ZERO_WRIST`) nor one
+        // whose |pw|² says nothing, so the accepted path tests neither.
+        let (lower, floor) = (min - slack, constant(2.0) * T::ZERO_WRIST * max);
+        let lower = if lower > floor { lower } else { floor };
+        let inside = (lower * lower).max(T::MIN_POSITIVE);
         let upper = (max + slack) * (max + slack);
         // If even the upper bound's square underflows, a zero |pw|² says nothing.
         let outside = if upper >= T::MIN_POSITIVE { upper.min(T::MAX) } else { constant(-1.0) };
