@@ -30,6 +30,10 @@ macro_rules! two_bone {
         /// correction bends the mid joint about `mid_axis`; the end reaches `target` when it is
         /// within reach (else the chain points at it, as stretched or folded as it can be).
         ///
+        /// The job is `#[repr(C)]` and `bytemuck::Pod`: its numbers in field order, the matrices
+        /// column by column, with no padding (for a GPU buffer or a file, and the batch reads a
+        /// job as its fifteen groups of four numbers so).
+        ///
         /// ```
         #[doc = concat!("use glam::{", stringify!($Mat4), " as M, ", stringify!($Quat), " as Q, ", stringify!($Vec3), " as V};")]
         /// // A straight arm along +X: shoulder at the origin, elbow at 1, wrist at 2; the
@@ -50,9 +54,13 @@ macro_rules! two_bone {
         /// let mid = out.start * V::X;
         /// let end = mid + out.start * out.mid * V::X;
         /// assert!(end.abs_diff_eq(job.target, 1e-5) && out.reached);
+        /// // The job's numbers in field order: the start matrix first, the weight last.
+        #[doc = concat!("let numbers: &[[", stringify!($t), "; 4]; 15] = bytemuck::cast_ref(&job);")]
+        /// assert_eq!((numbers[0], numbers[14][3]), ([1.0, 0.0, 0.0, 0.0], job.weight));
         /// # Ok::<(), ik::IkError>(())
         /// ```
-        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+        #[repr(C)]
         pub struct $Job {
             /// Model-space transform of the start joint (shoulder, hip).
             pub start: $Mat4,
@@ -376,11 +384,11 @@ macro_rules! two_bone {
 
                 // `x · 0` is ±0 for a finite x and NaN otherwise; a sum of ±0s is ±0. Summed
                 // first, four numbers at a time: a sum that overflows says "not sure".
-                let (t, p, a) = (self.target, self.pole, self.mid_axis);
-                let sum = self.start.x_axis + self.start.y_axis + self.start.z_axis + self.start.w_axis
-                    + (self.mid.x_axis + self.mid.y_axis + self.mid.z_axis + self.mid.w_axis)
-                    + (self.end.x_axis + self.end.y_axis + self.end.z_axis + self.end.w_axis)
-                    + ($V4::new(t.x, t.y, t.z, p.x) + $V4::new(p.y, p.z, a.x, a.y) + $V4::new(a.z, self.twist, self.soften, self.weight));
+                let a = self.mid_axis;
+                let quads: &[[$t; 4]; 15] = bytemuck::cast_ref(self);
+                let quad = |k: usize| $V4::from_array(quads[k]);
+                let sum = quad(0) + quad(1) + quad(2) + quad(3) + (quad(4) + quad(5) + quad(6) + quad(7))
+                    + (quad(8) + quad(9) + quad(10) + quad(11)) + (quad(12) + quad(13) + quad(14));
                 // The lanes' bounds (`QUICK_*`): a unit mid axis; lengths, the hinge's image and
                 // the determinant far from 0 and from overflow; neither bone too short.
                 let sizes = $V4::new(upper_squared, lower_squared, hinge_squared, start_determinant.abs());
@@ -505,17 +513,7 @@ macro_rules! two_bone {
 
             #[inline(always)]
             fn quads(&self) -> [[$t; 4]; crate::batch::two_bone::QUADS] {
-                let ([a, b, c, s], [d, e, f, m]) = (self.start.to_cols_array_2d(), self.mid.to_cols_array_2d());
-                let (t, p, h) = (self.target, self.pole, self.mid_axis);
-                [
-                    a, b, c, s, d, e, f, m, self.end.w_axis.to_array(),
-                    [t.x, t.y, t.z, p.x],
-                    [p.y, p.z, h.x, h.y],
-                    [h.z, self.twist, self.soften, self.weight],
-                    self.end.x_axis.to_array(),
-                    self.end.y_axis.to_array(),
-                    self.end.z_axis.to_array(),
-                ]
+                *bytemuck::cast_ref(self)
             }
 
             fn validate(&self) -> Result<(), IkError> {

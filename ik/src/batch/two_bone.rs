@@ -30,10 +30,10 @@ pub(crate) trait BatchJob: Copy {
     type Scalar: Precision;
     /// The job's correction type.
     type Correction: Copy;
-    /// The job's numbers in groups of four, as the lanes read them: the start joint's matrix
-    /// columns (4), the mid joint's (4), the end joint's position (and its `w`), then the
-    /// target, the pole, the mid axis, twist, soften and weight (12 numbers in 3), and the end
-    /// joint's other three columns (only checked).
+    /// The job's numbers in groups of four, as the lanes read them, in the job's memory order
+    /// (`#[repr(C)]`, so this is a cast): the start joint's matrix columns (4), the mid
+    /// joint's (4), the end joint's (4: only its position is read, the rest checked), then
+    /// the target, the pole, the mid axis, twist, soften and weight (12 numbers in 3).
     fn quads(&self) -> [[Self::Scalar; 4]; QUADS];
     /// `solve`'s checks.
     fn validate(&self) -> Result<(), IkError>;
@@ -77,13 +77,13 @@ impl<T: Scalar> JobLanes<T> {
             s: V3::at(c, 12),
             mid: M3::at(c, 16),
             m: V3::at(c, 28),
-            e: V3::at(c, 32),
-            target: V3::at(c, 36),
-            pole: V3::at(c, 39),
-            mid_axis: V3::at(c, 42),
-            twist: column(c, 45),
-            soften: column(c, 46),
-            weight: column(c, 47),
+            e: V3::at(c, 44),
+            target: V3::at(c, 48),
+            pole: V3::at(c, 51),
+            mid_axis: V3::at(c, 54),
+            twist: column(c, 57),
+            soften: column(c, 58),
+            weight: column(c, 59),
         }
     }
 }
