@@ -25,9 +25,7 @@ pub(crate) struct UnitArm<T> {
     /// `1 / (L1 + L2)` can overflow).
     pub prescale: T,
     /// Squared distances (unscaled) that are certainly within the tolerant shell: a finite
-    /// target with `inside ≤ |pw|² ≤ outside` needs no further check, and is not at the
-    /// shoulder (`d ≥ ZERO_WRIST`). No target is within them for an arm that needs a
-    /// prescale (`outside < 0`).
+    /// target with `inside ≤ |pw|² ≤ outside` needs no further check.
     pub inside: T,
     /// See `inside`.
     pub outside: T,
@@ -40,12 +38,8 @@ impl<T: Precision> UnitArm<T> {
         // Half the tolerance, so rounding in |pw|² cannot accept what `check` rejects;
         // a square that under- or overflows is left to `check` too.
         let slack = constant(0.5) * T::TOLERANCE * max;
-        // At least twice the wrist-at-the-shoulder distance, and a square that does not
-        // underflow: an accepted target is neither at the shoulder (`ZERO_WRIST`) nor one
-        // whose |pw|² says nothing, so the accepted path tests neither.
-        let (lower, floor) = (min - slack, constant(2.0) * T::ZERO_WRIST * max);
-        let lower = if lower > floor { lower } else { floor };
-        let inside = (lower * lower).max(T::MIN_POSITIVE);
+        let lower = min - slack;
+        let inside = if lower > constant(0.0) { (lower * lower).max(T::MIN_POSITIVE) } else { constant(0.0) };
         let upper = (max + slack) * (max + slack);
         // If even the upper bound's square underflows, a zero |pw|² says nothing.
         let outside = if upper >= T::MIN_POSITIVE { upper.min(T::MAX) } else { constant(-1.0) };
@@ -95,13 +89,6 @@ fn normalized<T: Precision>(v: [T; 3]) -> [T; 3] {
 fn largest<T: Precision>(v: [T; 3]) -> T {
     let max = |a: T, b: T| if a > b { a } else { b };
     max(max(v[0].abs(), v[1].abs()), v[2].abs())
-}
-
-/// Whether the unit direction `n` is on the Z axis (to `AXIS`), where the kernel's `+Z` swivel
-/// reference is undefined.
-#[inline(always)]
-fn on_z_axis<T: Precision>(n: [T; 3]) -> bool {
-    n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS
 }
 
 /// A distance as `f64` for [`IkError`], by its shortest decimal form (so an f32 `0.1` reads
@@ -168,15 +155,7 @@ impl<T: Precision> ArmOf<T> {
     /// sine and cosine by the polynomials, without the branch to the standard library's.
     #[inline(always)]
     pub(crate) fn solve_certainly_valid(&self, pw: [T; 3], swivel: T) -> Quaternions<T> {
-        let sin_cos = swivel.swivel_sin_cos_within_limit();
-        // As `solve_reachable_sin_cos`, but of the rare cases only the Z axis can apply: the
-        // bounds exclude the others (see `UnitArm::inside`).
-        let root = dot(pw, pw).sqrt();
-        let n = scaled(pw, T::from_f64(1.0) / root);
-        if on_z_axis(n) {
-            return self.solve_rare(pw, sin_cos);
-        }
-        self.kernel(root * self.unit.inverse_scale, n, sin_cos, false)
+        self.solve_reachable_sin_cos(pw, swivel.swivel_sin_cos_within_limit())
     }
 
     /// Checks a target as `solve` does: finite and within the (tolerant) shell.
@@ -266,7 +245,10 @@ impl<T: Precision> ArmOf<T> {
     /// the target made).
     #[inline(always)]
     fn kernel_unless_rare(&self, d: T, n: [T; 3], pw: impl FnOnce() -> [T; 3], sin_cos: (T, T)) -> Quaternions<T> {
-        if self.unit.prescale != T::from_f64(1.0) || d < T::ZERO_WRIST || on_z_axis(n) {
+        if self.unit.prescale != T::from_f64(1.0)
+            || d < T::ZERO_WRIST
+            || (n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS)
+        {
             return self.solve_rare(pw(), sin_cos);
         }
         self.kernel(d, n, sin_cos, false)
@@ -291,7 +273,7 @@ impl<T: Precision> ArmOf<T> {
         // On the Z axis the +Z swivel reference is undefined: the target is turned by a
         // quarter turn about +X, exactly ((x, y, z) → (x, −z, y)), so the kernel's +Z
         // stands for the world's +Y, and the shoulder is turned back.
-        let turned = on_z_axis(n);
+        let turned = n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS;
         let n = if turned { [n[0], -n[2], n[1]] } else { n };
         self.kernel(d, n, sin_cos, turned)
     }
