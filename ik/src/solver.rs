@@ -190,8 +190,8 @@ macro_rules! arm_solver {
             }
 
             /// [`Self::solve`] for a target the quick test is not sure of: the exact checks,
-            /// then the solve (out of line, so the common path keeps no copy of the target
-            /// for them).
+            /// then the solve with the sine and cosine's range test (out of line and cold, so
+            /// the accepted path holds the quick test and the kernel only).
             #[cold]
             #[inline(never)]
             fn solve_checked(&self, pw: $Vec3, swivel: $t) -> Result<$Pose, IkError> {
