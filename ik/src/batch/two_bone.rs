@@ -440,8 +440,13 @@ pub(crate) const QUICK_RATIO_FACTOR: f64 = 4.01;
 fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
     let constant = |value: f64| L::from_f64(value);
     // `x · 0` is ±0 for a finite x and NaN otherwise; a sum of ±0s is ±0.
-    // Summed first: a sum that overflows says "not sure".
-    let sum = c.iter().flatten().fold(constant(0.0), |sum, &x| sum + x);
+    // Summed first: a sum that overflows says "not sure". A loop over indices, not
+    // `iter().flatten().fold(…)`: LLVM left that fold out of line, compiled without the
+    // lanes' AVX, so that each of its 60 additions was a call through memory.
+    let mut sum = constant(0.0);
+    for quad in c {
+        sum = sum + ((quad[0] + quad[1]) + (quad[2] + quad[3]));
+    }
     let mut valid = (-(sum * constant(0.0)).abs()).all_nonnegative();
     let mut require = |value: L| valid &= value.all_nonnegative();
     let JobLanes { start, s, mid, m, e, target, mid_axis, .. } = JobLanes::at(c);
