@@ -540,7 +540,7 @@ pub(crate) fn solve_many_f64<J: BatchJob<Scalar = f64>>(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::{DTwoBoneIk, TwoBoneCorrection, TwoBoneIk};
     use glam::{DMat4, DQuat, DVec3, Quat};
@@ -548,7 +548,7 @@ mod tests {
     /// Chains of every common kind, from a fixed seed: random bind poses, some scaled, some
     /// mirroring, with twist, softening, and targets beyond the reach or inside the fold. Made
     /// in f64 (in f32 their hinges would be skewed by rounding at f64's tolerance).
-    fn common_jobs_f64(count: usize) -> Vec<DTwoBoneIk> {
+    pub(crate) fn common_jobs_f64(count: usize) -> Vec<DTwoBoneIk> {
         let mut state = 0x51D5_u64;
         let mut next = move || {
             state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -591,7 +591,7 @@ mod tests {
     }
 
     /// The same chains in f32.
-    fn common_jobs(count: usize) -> Vec<TwoBoneIk> {
+    pub(crate) fn common_jobs(count: usize) -> Vec<TwoBoneIk> {
         common_jobs_f64(count).iter().map(DTwoBoneIk::as_f32).collect()
     }
 

@@ -9,11 +9,15 @@
 //! dependency chain (square roots and divisions) of one register with the other's (measured
 //! with the `min_time` example, f32: 7.5 → 5.5 ns per target).
 //!
+//! The two-bone jobs have a third compilation, with AVX-512VL enabled as well, for CPUs that
+//! have it (see [`solve_jobs_best`]): the same 256-bit code with twice the registers.
+//!
 //! Safety: every [`F32x16`](f32_lanes) and [`F64x8`](f64_lanes) operation executes AVX or
 //! AVX2 instructions. The types are private to these modules, and their values exist only
-//! inside [`solve_batch_avx2`], which the `solve_batch_*` functions enter only after
-//! `is_x86_feature_detected!("avx2")` (and the tests, after the same check). That is the
-//! argument of each `unsafe` block here and in the lane modules.
+//! inside [`solve_batch_avx2`], [`solve_jobs_avx2`] and [`solve_jobs_avx512vl`], which the
+//! functions here enter only after `is_x86_feature_detected!("avx2")` (and, for the last,
+//! `"avx512f"` and `"avx512vl"`; the tests, after the same checks). That is the argument of
+//! each `unsafe` block here and in the lane modules.
 #![allow(unsafe_code)]
 
 use glam::{DVec3, Vec3};
@@ -60,11 +64,7 @@ pub(in crate::batch) fn solve_jobs_f32<J: BatchJob<Scalar = f32>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Option<Result<(), BatchError>> {
-    if !std::is_x86_feature_detected!("avx2") {
-        return None;
-    }
-    // SAFETY: the CPU has AVX2, checked just above.
-    Some(unsafe { solve_jobs_avx2::<f32_lanes::F32x16, J>(jobs, corrections) })
+    solve_jobs_best::<f32_lanes::F32x16, J>(jobs, corrections)
 }
 
 /// The f64 two-bone jobs on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
@@ -72,11 +72,30 @@ pub(in crate::batch) fn solve_jobs_f64<J: BatchJob<Scalar = f64>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Option<Result<(), BatchError>> {
+    solve_jobs_best::<f64_lanes::F64x8, J>(jobs, corrections)
+}
+
+/// The two-bone jobs on lanes `L`, by the best compilation of them this CPU runs: the same
+/// 256-bit lane code either way, but where the CPU has AVX-512VL that copy is compiled with
+/// it, so that LLVM has 32 vector registers instead of 16 and spills fewer of the lane values
+/// (two registers each; a third fewer stack accesses). It emits no 512-bit arithmetic there,
+/// so the core keeps its clock: `TwoBoneIk::solve_many` 21.8 → 20.2 ns. (Not for the arm
+/// batch: there LLVM merges pairs of 256-bit shuffles into 512-bit ones and vectorises the
+/// checks' loop to 512 bits, and the clock drops: f32 4.5 → 5.7 ns per target.)
+fn solve_jobs_best<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+    jobs: &[J],
+    corrections: &mut [J::Correction],
+) -> Option<Result<(), BatchError>> {
     if !std::is_x86_feature_detected!("avx2") {
         return None;
     }
-    // SAFETY: the CPU has AVX2, checked just above.
-    Some(unsafe { solve_jobs_avx2::<f64_lanes::F64x8, J>(jobs, corrections) })
+    Some(if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl") {
+        // SAFETY: the CPU has AVX2, AVX-512F and AVX-512VL, checked just above.
+        unsafe { solve_jobs_avx512vl::<L, J>(jobs, corrections) }
+    } else {
+        // SAFETY: the CPU has AVX2, checked just above.
+        unsafe { solve_jobs_avx2::<L, J>(jobs, corrections) }
+    })
 }
 
 /// The two-bone jobs (their checks too) compiled with AVX2 enabled.
@@ -86,6 +105,19 @@ pub(in crate::batch) fn solve_jobs_f64<J: BatchJob<Scalar = f64>>(
 /// The CPU must have AVX2.
 #[target_feature(enable = "avx2")]
 unsafe fn solve_jobs_avx2<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+    jobs: &[J],
+    corrections: &mut [J::Correction],
+) -> Result<(), BatchError> {
+    super::two_bone::solve_jobs::<L, J>(jobs, corrections)
+}
+
+/// [`solve_jobs_avx2`] compiled with AVX-512VL as well (see [`solve_jobs_best`]).
+///
+/// # Safety
+///
+/// The CPU must have AVX2, AVX-512F and AVX-512VL.
+#[target_feature(enable = "avx2,avx512f,avx512vl")]
+unsafe fn solve_jobs_avx512vl<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Result<(), BatchError> {
@@ -254,3 +286,44 @@ macro_rules! avx_lanes {
     };
 }
 pub(crate) use avx_lanes;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::batch::two_bone::tests::{common_jobs, common_jobs_f64};
+    use crate::{DTwoBoneCorrection, TwoBoneCorrection};
+
+    /// Both compilations of the two-bone jobs give the same corrections, bit for bit (the
+    /// same operations; AVX-512VL only adds registers), in f32 and f64, so the copy a CPU
+    /// without AVX-512 runs is tested on one that has it.
+    #[test]
+    fn the_two_bone_compilations_agree() {
+        let features = ["avx2", "avx512f", "avx512vl"];
+        if !(std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512vl"))
+        {
+            return eprintln!("skipped: the CPU lacks one of {features:?}");
+        }
+        let jobs = common_jobs(67);
+        let unset = TwoBoneCorrection { start: glam::Quat::NAN, mid: glam::Quat::NAN, reached: false };
+        let (mut avx2, mut avx512vl) = (vec![unset; jobs.len()], vec![unset; jobs.len()]);
+        // SAFETY: the CPU has the features, checked above.
+        unsafe {
+            solve_jobs_avx2::<f32_lanes::F32x16, _>(&jobs, &mut avx2).unwrap();
+            solve_jobs_avx512vl::<f32_lanes::F32x16, _>(&jobs, &mut avx512vl).unwrap();
+        }
+        assert!(avx2.iter().all(|c| c.start.is_finite()));
+        assert_eq!(avx2, avx512vl);
+        let jobs = common_jobs_f64(67);
+        let unset = DTwoBoneCorrection { start: glam::DQuat::NAN, mid: glam::DQuat::NAN, reached: false };
+        let (mut avx2, mut avx512vl) = (vec![unset; jobs.len()], vec![unset; jobs.len()]);
+        // SAFETY: as above.
+        unsafe {
+            solve_jobs_avx2::<f64_lanes::F64x8, _>(&jobs, &mut avx2).unwrap();
+            solve_jobs_avx512vl::<f64_lanes::F64x8, _>(&jobs, &mut avx512vl).unwrap();
+        }
+        assert!(avx2.iter().all(|c| c.start.is_finite()));
+        assert_eq!(avx2, avx512vl);
+    }
+}
