@@ -42,9 +42,13 @@ macro_rules! arm_solver {
         #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.0, 1.0)?;")]
         #[doc = concat!("let pose: ik::", stringify!($Pose), " = arm.solve(glam::", stringify!($Vec3), "::new(0.0, 1.0, 1.0), 0.0)?;")]
         /// assert!(pose.shoulder.is_normalized() && pose.elbow.w >= 0.0);
+        /// // `#[repr(C)]` and `bytemuck::Pod`: the shoulder's x, y, z, w, then the elbow's.
+        #[doc = concat!("let numbers: &[", stringify!($t), "; 8] = bytemuck::cast_ref(&pose);")]
+        /// assert_eq!((numbers[3], numbers[4]), (pose.shoulder.w, pose.elbow.x));
         /// # Ok::<(), ik::IkError>(())
         /// ```
-        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+        #[repr(C)]
         pub struct $Pose {
             /// The shoulder's rotation (unit up to rounding, `w ≥ 0`).
             pub shoulder: $Quat,

@@ -286,9 +286,9 @@ trait Lanes: Scalar {
 /// Every target, `L::COUNT` at a time; the last chunk is padded with a reachable target.
 #[inline(always)]
 fn solve_chunks<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[ScalarOf<L>], poses: &mut [PoseOf<L>]) {
-    let mut padded_targets = [arm.padding(); MAX_LANES];
-    let mut padded_swivels = [ScalarOf::<L>::default(); MAX_LANES];
-    let mut padded_poses = [L::Arm::unset(); MAX_LANES];
+    // Made only for a last chunk that needs them (not on every call: on AVX-512 CPUs LLVM
+    // fills such arrays with 512-bit stores, and the core's clock drops for the batch).
+    let mut padded = None;
     for start in (0..targets.len()).step_by(L::COUNT) {
         let end = targets.len().min(start + L::COUNT);
         let full = end - start == L::COUNT;
@@ -296,13 +296,18 @@ fn solve_chunks<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[Scalar
         let (chunk_targets, chunk_swivels, chunk_poses) = if full {
             (&targets[start..end], &swivels[start..end], &mut poses[start..end])
         } else {
+            let (padded_targets, padded_swivels, padded_poses) = padded.insert((
+                [arm.padding(); MAX_LANES],
+                [ScalarOf::<L>::default(); MAX_LANES],
+                [L::Arm::unset(); MAX_LANES],
+            ));
             padded_targets[..end - start].copy_from_slice(&targets[start..end]);
             padded_swivels[..end - start].copy_from_slice(&swivels[start..end]);
             let count = L::COUNT;
             (&padded_targets[..count], &padded_swivels[..count], &mut padded_poses[..count])
         };
         solve_chunk::<L>(arm, chunk_targets, chunk_swivels, chunk_poses);
-        if !full {
+        if let (false, Some((_, _, padded_poses))) = (full, &padded) {
             poses[start..end].copy_from_slice(&padded_poses[..end - start]);
         }
     }

@@ -2,7 +2,7 @@
 
 use core::arch::x86_64::*;
 
-use glam::{Quat, Vec3};
+use glam::Vec3;
 
 use super::avx_lanes;
 use crate::batch::two_bone::{BatchJob, Columns, QUADS};
@@ -146,8 +146,11 @@ impl Lanes for F32x16 {
             let [r4, r5, r6, r7] = [elbow[0], elbow[1], elbow[2], elbow[3]].map(|c| c.0[half]);
             let rows = transpose_8x8([r0, r1, r2, r3, r4, r5, r6, r7]);
             for (pose, row) in poses.iter_mut().zip(rows) {
-                let [shoulder, elbow]: [Quat; 2] = bytemuck::cast(row);
-                *pose = ArmPose { shoulder, elbow };
+                // One 256-bit store per pose: built as two quaternions, the poses' stores were
+                // merged by LLVM into 512-bit ones where AVX-512 is enabled (see `Level`).
+                let out: &mut [f32; 8] = bytemuck::cast_mut(pose);
+                // SAFETY: see the module documentation; `out` is eight writable floats.
+                unsafe { _mm256_storeu_ps(out.as_mut_ptr(), row) };
             }
         }
     }

@@ -2,7 +2,7 @@
 
 use core::arch::x86_64::*;
 
-use glam::{DQuat, DVec3};
+use glam::DVec3;
 
 use super::avx_lanes;
 use crate::batch::Lanes;
@@ -77,7 +77,13 @@ impl Lanes for F64x8 {
             let shoulders = transpose(shoulder.map(|c| c.0[half]));
             let elbows = transpose(elbow.map(|c| c.0[half]));
             for ((pose, shoulder), elbow) in poses.iter_mut().zip(shoulders).zip(elbows) {
-                *pose = DArmPose { shoulder: bytemuck::cast::<__m256d, DQuat>(shoulder), elbow: bytemuck::cast(elbow) };
+                // Two 256-bit stores per pose, as the f32 lanes write theirs.
+                let out: &mut [f64; 8] = bytemuck::cast_mut(pose);
+                // SAFETY: see the module documentation; `out` is eight writable numbers.
+                unsafe {
+                    _mm256_storeu_pd(out.as_mut_ptr(), shoulder);
+                    _mm256_storeu_pd(out[4..].as_mut_ptr(), elbow);
+                }
             }
         }
     }

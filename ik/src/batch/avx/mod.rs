@@ -9,21 +9,21 @@
 //! dependency chain (square roots and divisions) of one register with the other's (measured
 //! with the `min_time` example, f32: 7.5 → 5.5 ns per target).
 //!
-//! The two-bone jobs have a third compilation, with AVX-512VL enabled as well, for CPUs that
-//! have it (see [`solve_jobs_best`]): the same 256-bit code with twice the registers.
+//! CPUs with AVX-512VL run a third compilation of the same 256-bit code, with it enabled as
+//! well, for its 32 registers (see [`Level`]).
 //!
 //! Safety: every [`F32x16`](f32_lanes) and [`F64x8`](f64_lanes) operation executes AVX or
 //! AVX2 instructions. The types are private to these modules, and their values exist only
-//! inside [`solve_batch_avx2`], [`solve_jobs_avx2`] and [`solve_jobs_avx512vl`], which the
-//! functions here enter only after `is_x86_feature_detected!("avx2")` (and, for the last,
-//! `"avx512f"` and `"avx512vl"`; the tests, after the same checks). That is the argument of
+//! inside the `*_avx2` and `*_avx512vl` functions, which the functions here enter only after
+//! `is_x86_feature_detected!("avx2")` (and, for the second, `"avx512f"` and `"avx512vl"`;
+//! the tests, after the same checks). That is the argument of
 //! each `unsafe` block here and in the lane modules.
 #![allow(unsafe_code)]
 
 use glam::{DVec3, Vec3};
 
 use super::two_bone::BatchJob;
-use super::{BatchError, Checks, Lanes, PoseOf, ScalarOf, Vec3Of};
+use super::{BatchArm, BatchError, Checks, Lanes, PoseOf, ScalarOf, Vec3Of};
 use crate::{Arm, ArmPose, DArm, DArmPose};
 
 mod f32_lanes;
@@ -37,11 +37,7 @@ pub(in crate::batch) fn solve_batch_f32(
     poses: &mut [ArmPose],
     checks: Checks,
 ) -> Option<Result<(), BatchError>> {
-    if !std::is_x86_feature_detected!("avx2") {
-        return None;
-    }
-    // SAFETY: the CPU has AVX2, checked just above.
-    Some(unsafe { solve_batch_avx2::<f32_lanes::F32x16>(arm, targets, swivels, poses, checks) })
+    solve_batch_best::<f32_lanes::F32x16>(arm, targets, swivels, poses, checks)
 }
 
 /// The f64 batch on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
@@ -52,11 +48,49 @@ pub(in crate::batch) fn solve_batch_f64(
     poses: &mut [DArmPose],
     checks: Checks,
 ) -> Option<Result<(), BatchError>> {
+    solve_batch_best::<f64_lanes::F64x8>(arm, targets, swivels, poses, checks)
+}
+
+/// Which compilation of the lanes this CPU runs. The lane code is 256-bit either way, but
+/// where the CPU has AVX-512VL it runs a copy compiled with it: LLVM then has 32 vector
+/// registers instead of 16 and spills fewer of the lane values (two registers each). The
+/// copy must hold no 512-bit instruction, or the core's clock drops for the whole batch: the
+/// batch's checks stay in the AVX2 copy (LLVM vectorises their loop to 512 bits), the poses
+/// are written one 256-bit store each (LLVM merged pairs of them with 512-bit shuffles), and
+/// the padding of a last chunk is made only when there is one. Measured with `min_time`:
+/// `TwoBoneIk::solve_many` 21.8 → 20.2 ns, `solve_many` f32 4.5 → 4.2 ns per target (with
+/// the 512-bit instructions left in, 5.7).
+#[derive(Clone, Copy, PartialEq)]
+enum Level {
+    Avx512Vl,
+    Avx2,
+}
+
+/// The best [`Level`] this CPU runs, `None` without AVX2 (`std` caches the detection).
+fn level() -> Option<Level> {
     if !std::is_x86_feature_detected!("avx2") {
-        return None;
+        None
+    } else if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl") {
+        Some(Level::Avx512Vl)
+    } else {
+        Some(Level::Avx2)
     }
-    // SAFETY: the CPU has AVX2, checked just above.
-    Some(unsafe { solve_batch_avx2::<f64_lanes::F64x8>(arm, targets, swivels, poses, checks) })
+}
+
+/// The batch on lanes `L` by the best compilation this CPU runs, or `None` without AVX2.
+fn solve_batch_best<L: Lanes>(
+    arm: &L::Arm,
+    targets: &[Vec3Of<L>],
+    swivels: &[ScalarOf<L>],
+    poses: &mut [PoseOf<L>],
+    checks: Checks,
+) -> Option<Result<(), BatchError>> {
+    Some(match level()? {
+        // SAFETY: the CPU has AVX2, AVX-512F and AVX-512VL (`level`).
+        Level::Avx512Vl => unsafe { solve_batch_avx512vl::<L>(arm, targets, swivels, poses, checks) },
+        // SAFETY: the CPU has AVX2 (`level`).
+        Level::Avx2 => unsafe { solve_batch_avx2::<L>(arm, targets, swivels, poses, checks) },
+    })
 }
 
 /// The f32 two-bone jobs on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
@@ -75,26 +109,17 @@ pub(in crate::batch) fn solve_jobs_f64<J: BatchJob<Scalar = f64>>(
     solve_jobs_best::<f64_lanes::F64x8, J>(jobs, corrections)
 }
 
-/// The two-bone jobs on lanes `L`, by the best compilation of them this CPU runs: the same
-/// 256-bit lane code either way, but where the CPU has AVX-512VL that copy is compiled with
-/// it, so that LLVM has 32 vector registers instead of 16 and spills fewer of the lane values
-/// (two registers each; a third fewer stack accesses). It emits no 512-bit arithmetic there,
-/// so the core keeps its clock: `TwoBoneIk::solve_many` 21.8 → 20.2 ns. (Not for the arm
-/// batch: there LLVM merges pairs of 256-bit shuffles into 512-bit ones and vectorises the
-/// checks' loop to 512 bits, and the clock drops: f32 4.5 → 5.7 ns per target.)
+/// The two-bone jobs on lanes `L` by the best compilation this CPU runs (see [`Level`]), or
+/// `None` without AVX2.
 fn solve_jobs_best<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Option<Result<(), BatchError>> {
-    if !std::is_x86_feature_detected!("avx2") {
-        return None;
-    }
-    Some(if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl") {
-        // SAFETY: the CPU has AVX2, AVX-512F and AVX-512VL, checked just above.
-        unsafe { solve_jobs_avx512vl::<L, J>(jobs, corrections) }
-    } else {
-        // SAFETY: the CPU has AVX2, checked just above.
-        unsafe { solve_jobs_avx2::<L, J>(jobs, corrections) }
+    Some(match level()? {
+        // SAFETY: the CPU has AVX2, AVX-512F and AVX-512VL (`level`).
+        Level::Avx512Vl => unsafe { solve_jobs_avx512vl::<L, J>(jobs, corrections) },
+        // SAFETY: the CPU has AVX2 (`level`).
+        Level::Avx2 => unsafe { solve_jobs_avx2::<L, J>(jobs, corrections) },
     })
 }
 
@@ -111,7 +136,7 @@ unsafe fn solve_jobs_avx2<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     super::two_bone::solve_jobs::<L, J>(jobs, corrections)
 }
 
-/// [`solve_jobs_avx2`] compiled with AVX-512VL as well (see [`solve_jobs_best`]).
+/// [`solve_jobs_avx2`] compiled with AVX-512VL as well (see [`Level`]).
 ///
 /// # Safety
 ///
@@ -138,6 +163,53 @@ unsafe fn solve_batch_avx2<L: Lanes>(
     checks: Checks,
 ) -> Result<(), BatchError> {
     super::solve_batch::<L>(arm, targets, swivels, poses, checks)
+}
+
+/// [`solve_batch_avx2`] with its chunks compiled with AVX-512VL as well, its checks not (see
+/// [`Level`]).
+///
+/// # Safety
+///
+/// The CPU must have AVX2, AVX-512F and AVX-512VL.
+unsafe fn solve_batch_avx512vl<L: Lanes>(
+    arm: &L::Arm,
+    targets: &[Vec3Of<L>],
+    swivels: &[ScalarOf<L>],
+    poses: &mut [PoseOf<L>],
+    checks: Checks,
+) -> Result<(), BatchError> {
+    if checks == Checks::Needed {
+        // SAFETY: the caller's: the CPU has AVX2.
+        unsafe { check_batch_avx2(arm, targets, swivels) }?;
+    }
+    // SAFETY: the caller's: the CPU has AVX2, AVX-512F and AVX-512VL.
+    unsafe { solve_chunks_avx512vl::<L>(arm, targets, swivels, poses) };
+    Ok(())
+}
+
+/// The batch's checks compiled with AVX2 enabled.
+///
+/// # Safety
+///
+/// The CPU must have AVX2.
+#[target_feature(enable = "avx2")]
+unsafe fn check_batch_avx2<A: BatchArm>(arm: &A, targets: &[A::Vec3], swivels: &[A::Scalar]) -> Result<(), BatchError> {
+    super::check_batch(arm, targets, swivels, 0)
+}
+
+/// The batch's chunks (checked already) compiled with AVX2 and AVX-512VL enabled.
+///
+/// # Safety
+///
+/// The CPU must have AVX2, AVX-512F and AVX-512VL.
+#[target_feature(enable = "avx2,avx512f,avx512vl")]
+unsafe fn solve_chunks_avx512vl<L: Lanes>(
+    arm: &L::Arm,
+    targets: &[Vec3Of<L>],
+    swivels: &[ScalarOf<L>],
+    poses: &mut [PoseOf<L>],
+) {
+    super::solve_chunks::<L>(arm, targets, swivels, poses)
 }
 
 /// `Trait` (`Add`, …) of two lane values by `intrinsic` on each register.
@@ -292,18 +364,78 @@ mod tests {
     use super::*;
     use crate::batch::two_bone::tests::{common_jobs, common_jobs_f64};
     use crate::{DTwoBoneCorrection, TwoBoneCorrection};
+    use glam::{DVec3, Vec3};
 
-    /// Both compilations of the two-bone jobs give the same corrections, bit for bit (the
-    /// same operations; AVX-512VL only adds registers), in f32 and f64, so the copy a CPU
-    /// without AVX-512 runs is tested on one that has it.
+    /// Whether this CPU runs both compilations (else the test says so and passes).
+    fn both_compilations() -> bool {
+        let both = level() == Some(Level::Avx512Vl);
+        if !both {
+            eprintln!("skipped: the CPU lacks AVX2, AVX-512F or AVX-512VL");
+        }
+        both
+    }
+
+    /// Both compilations of the arm batch give the same poses, bit for bit (the same
+    /// operations; AVX-512VL only adds registers), in f32 and f64, a padded last chunk and
+    /// chunks handed to `solve` (a target on the Z axis, one at the shoulder) included, so the
+    /// copy a CPU without AVX-512 runs is tested on one that has it.
+    #[test]
+    fn the_arm_batch_compilations_agree() {
+        if !both_compilations() {
+            return;
+        }
+        let darm = DArm::new(1.0, 1.0).unwrap();
+        let mut targets: Vec<DVec3> = (0..1000)
+            .map(|i| {
+                let t = i as f64 * 0.618;
+                let direction = DVec3::new(t.sin(), (1.3 * t).cos(), (0.7 * t).sin()).normalize();
+                direction * (0.05 + 1.9 * (t * 0.37).sin().abs())
+            })
+            .collect();
+        targets[17] = DVec3::Z;
+        targets[300] = DVec3::ZERO;
+        let swivels: Vec<f64> = (0..targets.len()).map(|i| (i as f64 * 2.1).sin() * 3.0).collect();
+        let unset = DArmPose { shoulder: glam::DQuat::NAN, elbow: glam::DQuat::NAN };
+        let (mut avx2, mut avx512vl) = (vec![unset; targets.len()], vec![unset; targets.len()]);
+        // SAFETY: the CPU has the features (`both_compilations`).
+        unsafe {
+            solve_batch_avx2::<f64_lanes::F64x8>(&darm, &targets, &swivels, &mut avx2, Checks::Needed).unwrap();
+            solve_batch_avx512vl::<f64_lanes::F64x8>(&darm, &targets, &swivels, &mut avx512vl, Checks::Needed).unwrap();
+        }
+        assert!(avx2.iter().all(|p| p.shoulder.is_finite() && p.elbow.is_finite()));
+        assert_eq!(avx2, avx512vl);
+        let arm = Arm::new(1.0, 1.0).unwrap();
+        let targets: Vec<Vec3> = targets.iter().map(|t| t.as_vec3()).collect();
+        let swivels: Vec<f32> = swivels.iter().map(|&s| s as f32).collect();
+        let unset = ArmPose { shoulder: glam::Quat::NAN, elbow: glam::Quat::NAN };
+        let (mut avx2, mut avx512vl) = (vec![unset; targets.len()], vec![unset; targets.len()]);
+        // SAFETY: as above.
+        unsafe {
+            solve_batch_avx2::<f32_lanes::F32x16>(&arm, &targets, &swivels, &mut avx2, Checks::Needed).unwrap();
+            solve_batch_avx512vl::<f32_lanes::F32x16>(&arm, &targets, &swivels, &mut avx512vl, Checks::Needed).unwrap();
+        }
+        assert!(avx2.iter().all(|p| p.shoulder.is_finite() && p.elbow.is_finite()));
+        assert_eq!(avx2, avx512vl);
+        // An error from the checks, nothing written, in both.
+        let mut bad = targets.clone();
+        bad[999] = Vec3::splat(9.0);
+        // SAFETY: as above.
+        let errors = unsafe {
+            (
+                solve_batch_avx2::<f32_lanes::F32x16>(&arm, &bad, &swivels, &mut avx2, Checks::Needed),
+                solve_batch_avx512vl::<f32_lanes::F32x16>(&arm, &bad, &swivels, &mut avx512vl, Checks::Needed),
+            )
+        };
+        assert_eq!(errors.0.unwrap_err().index, 999);
+        assert_eq!(errors.0, errors.1);
+        assert_eq!(avx2, avx512vl);
+    }
+
+    /// The same for the two-bone jobs.
     #[test]
     fn the_two_bone_compilations_agree() {
-        let features = ["avx2", "avx512f", "avx512vl"];
-        if !(std::is_x86_feature_detected!("avx2")
-            && std::is_x86_feature_detected!("avx512f")
-            && std::is_x86_feature_detected!("avx512vl"))
-        {
-            return eprintln!("skipped: the CPU lacks one of {features:?}");
+        if !both_compilations() {
+            return;
         }
         let jobs = common_jobs(67);
         let unset = TwoBoneCorrection { start: glam::Quat::NAN, mid: glam::Quat::NAN, reached: false };
