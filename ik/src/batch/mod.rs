@@ -287,7 +287,7 @@ trait Lanes: Scalar {
 #[inline(always)]
 fn solve_chunks<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[ScalarOf<L>], poses: &mut [PoseOf<L>]) {
     // Made only for a last chunk that needs them (not on every call: on AVX-512 CPUs LLVM
-    // fills such arrays with 512-bit stores, and the core's clock drops for the batch).
+    // fills such arrays with 512-bit instructions, and the core's clock drops for the batch).
     let mut padded = None;
     for start in (0..targets.len()).step_by(L::COUNT) {
         let end = targets.len().min(start + L::COUNT);
@@ -296,11 +296,7 @@ fn solve_chunks<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[Scalar
         let (chunk_targets, chunk_swivels, chunk_poses) = if full {
             (&targets[start..end], &swivels[start..end], &mut poses[start..end])
         } else {
-            let (padded_targets, padded_swivels, padded_poses) = padded.insert((
-                [arm.padding(); MAX_LANES],
-                [ScalarOf::<L>::default(); MAX_LANES],
-                [L::Arm::unset(); MAX_LANES],
-            ));
+            let (padded_targets, padded_swivels, padded_poses) = padded.insert(padding::<L>(arm));
             padded_targets[..end - start].copy_from_slice(&targets[start..end]);
             padded_swivels[..end - start].copy_from_slice(&swivels[start..end]);
             let count = L::COUNT;
@@ -311,6 +307,15 @@ fn solve_chunks<L: Lanes>(arm: &L::Arm, targets: &[Vec3Of<L>], swivels: &[Scalar
             poses[start..end].copy_from_slice(&padded_poses[..end - start]);
         }
     }
+}
+
+/// The arrays a padded last chunk is solved in: a reachable target in every lane (out of
+/// line: inlined, LLVM made them before the loop, on every call).
+#[cold]
+#[inline(never)]
+#[allow(clippy::type_complexity)]
+fn padding<L: Lanes>(arm: &L::Arm) -> ([Vec3Of<L>; MAX_LANES], [ScalarOf<L>; MAX_LANES], [PoseOf<L>; MAX_LANES]) {
+    ([arm.padding(); MAX_LANES], [ScalarOf::<L>::default(); MAX_LANES], [L::Arm::unset(); MAX_LANES])
 }
 
 /// One chunk of `L::COUNT` valid targets.
