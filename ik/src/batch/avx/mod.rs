@@ -16,8 +16,8 @@
 //! AVX2 instructions. The types are private to these modules, and their values exist only
 //! inside the `*_avx2` and `*_avx512vl` functions, which the functions here enter only after
 //! `is_x86_feature_detected!("avx2")` (and, for the second, `"avx512f"` and `"avx512vl"`;
-//! the tests, after the same checks). That is the argument of
-//! each `unsafe` block here and in the lane modules.
+//! the tests, after the same checks). That is the argument of each `unsafe` block here and in
+//! the lane modules.
 #![allow(unsafe_code)]
 
 use glam::{DVec3, Vec3};
@@ -57,9 +57,9 @@ pub(in crate::batch) fn solve_batch_f64(
 /// copy must hold no 512-bit instruction, or the core's clock drops for the whole batch: the
 /// batch's checks stay in the AVX2 copy (LLVM vectorises their loop to 512 bits), the poses
 /// are written one 256-bit store each (LLVM merged pairs of them with 512-bit shuffles), and
-/// the padding of a last chunk is made only when there is one. Measured with `min_time`:
-/// `TwoBoneIk::solve_many` 21.8 → 20.2 ns, `solve_many` f32 4.5 → 4.2 ns per target (with
-/// the 512-bit instructions left in, 5.7).
+/// a padded last chunk's arrays are made out of line, only for such a chunk. Measured with
+/// `min_time`: `TwoBoneIk::solve_many` 21.8 → 20.2 ns, `solve_many` f32 4.5 → 4.2 ns per
+/// target (with the 512-bit instructions left in, 5.7), f64 9.9 → 9.5.
 #[derive(Clone, Copy, PartialEq)]
 enum Level {
     Avx512Vl,
