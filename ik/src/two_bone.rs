@@ -293,9 +293,9 @@ macro_rules! two_bone {
             #[doc = concat!("[`crate::", stringify!($Arm), "::solve_many`]: sixteen `f32` or eight `f64` lanes where the CPU")]
             /// has AVX2, `wide`'s elsewhere). Each correction is [`Self::solve`]'s to rounding
             /// (not bit for bit: the lanes build the chain's frame quaternion without
-            /// branches); a chunk with a job the lanes leave to `solve` (a weight below 1, a pole
-            /// along the target line, a target at the start joint or next to the kernel's Z
-            /// axis, a skewed hinge) is solved by it.
+            /// branches; a weight below 1 is blended on the lanes too); a chunk with a job the
+            /// lanes leave to `solve` (a pole along the target line, a target at the start joint
+            /// or next to the kernel's Z axis, a skewed hinge) is solved by it.
             ///
             /// On an error nothing is written and the lowest index that fails is returned with
             /// its error: every job is checked first, and a job that passes the checks is

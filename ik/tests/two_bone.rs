@@ -340,8 +340,9 @@ fn job_of_kind(chain: &Chain, target: Vec3, pole: Vec3, kind: u8) -> TwoBoneIk {
         1 => TwoBoneIk { soften: 0.7, ..job },
         2 => TwoBoneIk { target: chain.start_position + direction * (2.0 * max), ..job },
         3 => TwoBoneIk { target: chain.start_position + direction * (0.5 * min), ..job },
-        // Left to `solve`: a blend, a pole along the target line, a target at the start.
-        4 => TwoBoneIk { weight: 0.5, ..job },
+        // Blended, on the lanes too (a weight beyond [0, 1] is clamped).
+        4 => TwoBoneIk { weight: [0.5, 0.0, -0.3, 0.999, 1.7][(target.x.abs() * 1e3) as usize % 5], ..job },
+        // Left to `solve`: a pole along the target line, a target at the start.
         5 => TwoBoneIk { pole: direction, ..job },
         6 => TwoBoneIk { target: chain.start_position, ..job },
         _ => job,
@@ -358,7 +359,7 @@ proptest! {
         with_rare_jobs in any::<bool>(),
     ) {
         // Without the kinds the lanes leave to `solve`, most chunks are solved on the lanes.
-        let kind = |kind: u8| if with_rare_jobs || !(4..=6).contains(&kind) { kind } else { 7 };
+        let kind = |kind: u8| if with_rare_jobs || !(5..=6).contains(&kind) { kind } else { 7 };
         let jobs: Vec<TwoBoneIk> =
             cases.iter().map(|&((chain, target, pole), k)| job_of_kind(&chain, target, pole, kind(k))).collect();
         let mut out = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];

@@ -4,12 +4,13 @@
 //! A chunk of jobs is read into columns (one lane per job: each job's matrix columns are
 //! registers, transposed), solved without a branch per job, and written back. Every chunk is
 //! checked on the lanes first, in a pass of its own, so that nothing is written when a job
-//! fails (`validate` decides wherever the lanes' check is not sure). The cases the scalar solve treats apart — a weight below 1, a target at
-//! the start joint or next to the Z axis, a pole along the target line, a skewed hinge, an arm
-//! that would need prescaling — are not handled on
-//! the lanes: a chunk with one of them is solved job by job by `solve` itself. The conditions
-//! that send a chunk there are stricter than the scalar solve's own tests by a margin, so a
-//! lane never takes the common path where `solve` would not.
+//! fails (`validate` decides wherever the lanes' check is not sure). The cases the scalar
+//! solve treats apart — a target at the start joint or next to the Z axis, a pole along the
+//! target line, a skewed hinge, an arm that would need prescaling — are not handled on the
+//! lanes: a chunk with one of them is solved job by job by `solve` itself. The conditions that
+//! send a chunk there are stricter than the scalar solve's own tests by a margin, so a lane
+//! never takes the common path where `solve` would not. (A weight below 1, as rigs blending
+//! their IK in and out have, is blended on the lanes.)
 
 use cga_core::Scalar;
 
@@ -262,7 +263,6 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let mut require = |value: L| common &= value.all_nonnegative();
 
     let JobLanes { start, s, mid, m, e, target, pole, mid_axis, twist, soften, weight } = JobLanes::at(c);
-    require(weight - one);
 
     // The arm: its lengths in units of L1 + L2, as `Arm::new` computes them (unprescaled; the
     // checks passed, so neither bone is too short beside the other).
@@ -371,7 +371,27 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
         return None;
     }
     let (start, mid) = (canonical(Q { v: local, w: model.w }), with_positive_w(mid_turn));
+    // Blended from no correction by the weight, as `solve` blends (its lerp from the identity,
+    // normalised; a weight ≤ 0 is the identity, ≥ 1 the solution): skipped for a chunk where
+    // every weight is ≥ 1. Blended, the target is not reached.
+    let (start, mid, reached) = if (weight - one).all_nonnegative() {
+        (start, mid, reached)
+    } else {
+        (blended(start, weight), blended(mid, weight), (weight - one).select(reached, zero))
+    };
     Some(([start.v.x, start.v.y, start.v.z, start.w], [mid.v.x, mid.v.y, mid.v.z, mid.w], reached))
+}
+
+/// `q` (unit, `w ≥ 0`) blended from the identity by `weight` as `solve` blends: glam's lerp
+/// from the identity, normalised, with the weight clamped to [0, 1]; `q` itself where the
+/// weight is ≥ 1. (A function, not a closure: a closure is compiled without the lanes' AVX,
+/// and every lane operation in it is a call.)
+#[inline(always)]
+fn blended<L: Lanes>(q: Q<L>, weight: L) -> Q<L> {
+    let (zero, one) = (L::from_f64(0.0), L::from_f64(1.0));
+    let w = weight.max(zero).min(one);
+    let blended = canonical(Q { v: q.v.scale(w), w: one + (q.w - one) * w });
+    Q { v: V3::select(weight - one, q.v, blended.v), w: (weight - one).select(q.w, blended.w) }
 }
 
 /// Every job of `jobs` into `corrections` on lanes `L`: all checked first (the lowest bad
@@ -546,7 +566,8 @@ pub(crate) mod tests {
     use glam::{DMat4, DQuat, DVec3, Quat};
 
     /// Chains of every common kind, from a fixed seed: random bind poses, some scaled, some
-    /// mirroring, with twist, softening, and targets beyond the reach or inside the fold. Made
+    /// mirroring, with twist, softening, weights below 1, and targets beyond the reach or
+    /// inside the fold. Made
     /// in f64 (in f32 their hinges would be skewed by rounding at f64's tolerance).
     pub(crate) fn common_jobs_f64(count: usize) -> Vec<DTwoBoneIk> {
         let mut state = 0x51D5_u64;
@@ -585,7 +606,8 @@ pub(crate) mod tests {
                 let mid_axis = if scale.x < 0.0 { DVec3::Z } else { -DVec3::Z };
                 let twist = if i % 4 == 1 { 3.0 * next() - 1.5 } else { 0.0 };
                 let soften = if i % 7 == 3 { 0.8 } else { 1.0 };
-                DTwoBoneIk { start, mid, end, target, pole, mid_axis, twist, soften, weight: 1.0 }
+                let weight = [1.0, 1.0, 0.4, 1.0, 0.0, 1.0, 0.93][i % 7];
+                DTwoBoneIk { start, mid, end, target, pole, mid_axis, twist, soften, weight }
             })
             .collect()
     }
