@@ -222,19 +222,39 @@ fn transpose_quads(low: [__m128; 4], high: [__m128; 4]) -> [__m256; 4] {
 /// 256-bit AVX").
 #[inline(always)]
 fn deinterleave(flat: &[f32; 24]) -> [__m256; 3] {
-    let quarter = |start: usize| -> __m128 { bytemuck::cast(<[f32; 4]>::try_from(&flat[start..start + 4]).unwrap()) };
-    // SAFETY: see the module documentation.
+    // Each register from two runs of four numbers (functions, not closures: see the parent
+    // module's `registers`).
+    let m03 = halves(flat, 0, 12); // x0 y0 z0 x1 | x4 y4 z4 x5
+    let m14 = halves(flat, 4, 16); // y1 z1 x2 y2 | y5 z5 x6 y6
+    let m25 = halves(flat, 8, 20); // z2 x3 y3 z3 | z6 x7 y7 z7
+                                   // SAFETY: see the module documentation.
     unsafe {
-        let halves = |low, high| _mm256_insertf128_ps::<1>(_mm256_castps128_ps256(quarter(low)), quarter(high));
-        let m03 = halves(0, 12); // x0 y0 z0 x1 | x4 y4 z4 x5
-        let m14 = halves(4, 16); // y1 z1 x2 y2 | y5 z5 x6 y6
-        let m25 = halves(8, 20); // z2 x3 y3 z3 | z6 x7 y7 z7
         let xy = _mm256_shuffle_ps::<0b10_01_11_10>(m14, m25); // x2 y2 x3 y3 | x6 y6 x7 y7
         let yz = _mm256_shuffle_ps::<0b01_00_10_01>(m03, m14); // y0 z0 y1 z1 | y4 z4 y5 z5
         let x = _mm256_shuffle_ps::<0b10_00_11_00>(m03, xy);
         let y = _mm256_shuffle_ps::<0b11_01_10_00>(yz, xy);
         let z = _mm256_shuffle_ps::<0b11_00_11_01>(yz, m25);
         [x, y, z]
+    }
+}
+
+/// The numbers `low..low + 4` and `high..high + 4` of `flat` as one register.
+#[inline(always)]
+fn halves(flat: &[f32; 24], low: usize, high: usize) -> __m256 {
+    let quarter = |start: usize| -> [f32; 4] { flat[start..start + 4].try_into().unwrap() };
+    bytemuck::cast([quarter(low), quarter(high)])
+}
+
+/// `c0 + c1 x2 + c2 x2²`, as `wide`'s `polynomial_2` (a function, not a closure: see the
+/// parent module's `registers`).
+#[inline(always)]
+fn polynomial_2(x2: __m256, [c0, c1, c2]: [f32; 3]) -> __m256 {
+    // SAFETY: see the module documentation.
+    unsafe {
+        _mm256_add_ps(
+            _mm256_mul_ps(_mm256_mul_ps(x2, x2), _mm256_set1_ps(c2)),
+            _mm256_add_ps(_mm256_mul_ps(x2, _mm256_set1_ps(c1)), _mm256_set1_ps(c0)),
+        )
     }
 }
 
@@ -247,33 +267,32 @@ fn deinterleave(flat: &[f32; 24]) -> [__m256; 3] {
 fn sin_cos(angle: __m256) -> (__m256, __m256) {
     // SAFETY: see the module documentation.
     unsafe {
-        let splat = |value: f32| _mm256_set1_ps(value);
-        let (add, sub, mul) = (|a, b| _mm256_add_ps(a, b), |a, b| _mm256_sub_ps(a, b), |a, b| _mm256_mul_ps(a, b));
-        let sign_bit = splat(-0.0);
+        let sign_bit = _mm256_set1_ps(-0.0);
         let magnitude = _mm256_andnot_ps(sign_bit, angle);
         // The quadrant, and the angle reduced to [−π/4, π/4] by π/2 in three parts.
-        let y = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(mul(
+        let y = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(_mm256_mul_ps(
             magnitude,
-            splat(2.0 / core::f32::consts::PI),
+            _mm256_set1_ps(2.0 / core::f32::consts::PI),
         ));
         // As wide's round_int: quadrants from 2³¹ on saturate to i32::MAX.
-        let saturated = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GE_OQ>(y, splat(2_147_483_648.0)));
+        let saturated = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GE_OQ>(y, _mm256_set1_ps(2_147_483_648.0)));
         let quadrant = _mm256_xor_si256(_mm256_cvtps_epi32(y), saturated);
         let [p1, p2, p3] = F32_REDUCTION;
-        let x = sub(magnitude, mul(y, splat(p1)));
-        let x = sub(x, mul(y, splat(p2)));
-        let x = sub(x, mul(y, splat(p3)));
-        let x2 = mul(x, x);
-        // c0 + c1 x2 + c2 x2², as wide's polynomial_2.
-        let polynomial = |[c0, c1, c2]: [f32; 3]| add(mul(mul(x2, x2), splat(c2)), add(mul(x2, splat(c1)), splat(c0)));
-        let sine = add(mul(polynomial(F32_SINE), mul(x, x2)), x);
-        let cosine = add(mul(polynomial(F32_COSINE), mul(x2, x2)), sub(splat(1.0), mul(splat(0.5), x2)));
+        let x = _mm256_sub_ps(magnitude, _mm256_mul_ps(y, _mm256_set1_ps(p1)));
+        let x = _mm256_sub_ps(x, _mm256_mul_ps(y, _mm256_set1_ps(p2)));
+        let x = _mm256_sub_ps(x, _mm256_mul_ps(y, _mm256_set1_ps(p3)));
+        let x2 = _mm256_mul_ps(x, x);
+        let sine = _mm256_add_ps(_mm256_mul_ps(polynomial_2(x2, F32_SINE), _mm256_mul_ps(x, x2)), x);
+        let cosine = _mm256_add_ps(
+            _mm256_mul_ps(polynomial_2(x2, F32_COSINE), _mm256_mul_ps(x2, x2)),
+            _mm256_sub_ps(_mm256_set1_ps(1.0), _mm256_mul_ps(_mm256_set1_ps(0.5), x2)),
+        );
         // Beyond 2²⁵ quadrants the reduction has no digits left: 0 and 1, as wide.
         let huge = _mm256_castsi256_ps(_mm256_cmpgt_epi32(quadrant, _mm256_set1_epi32(0x0200_0000)));
-        let finite = _mm256_cmp_ps::<_CMP_LT_OQ>(magnitude, splat(f32::INFINITY));
+        let finite = _mm256_cmp_ps::<_CMP_LT_OQ>(magnitude, _mm256_set1_ps(f32::INFINITY));
         let huge = _mm256_and_ps(huge, finite);
         let sine = _mm256_blendv_ps(sine, _mm256_setzero_ps(), huge);
-        let cosine = _mm256_blendv_ps(cosine, splat(1.0), huge);
+        let cosine = _mm256_blendv_ps(cosine, _mm256_set1_ps(1.0), huge);
         // Odd quadrants swap sine and cosine; the signs follow the quadrant (and the angle's).
         let odd = _mm256_castsi256_ps(_mm256_cmpeq_epi32(
             _mm256_and_si256(quadrant, _mm256_set1_epi32(1)),
@@ -288,7 +307,7 @@ fn sin_cos(angle: __m256) -> (__m256, __m256) {
         ));
         let cosine = _mm256_xor_ps(cosine, _mm256_castsi256_ps(cosine_sign));
         // sin and cos of ±∞ and NaN are NaN.
-        let nan = splat(f32::NAN);
+        let nan = _mm256_set1_ps(f32::NAN);
         (_mm256_blendv_ps(nan, sine, finite), _mm256_blendv_ps(nan, cosine, finite))
     }
 }

@@ -212,6 +212,26 @@ unsafe fn solve_chunks_avx512vl<L: Lanes>(
     super::solve_chunks::<L>(arm, targets, swivels, poses)
 }
 
+/// `[body, body]` with `$i` = 0, then 1: an operation on each register of a lane value,
+/// written out. Not a closure: a closure's body is a function of its own, compiled without the
+/// caller's AVX, and where LLVM does not inline it every intrinsic in it becomes a call (which
+/// it did, here and there, after unrelated changes to the calling code).
+macro_rules! registers {
+    ($i:ident => $body:expr) => {
+        [
+            {
+                let $i = 0;
+                $body
+            },
+            {
+                let $i = 1;
+                $body
+            },
+        ]
+    };
+}
+pub(crate) use registers;
+
 /// `Trait` (`Add`, …) of two lane values by `intrinsic` on each register.
 macro_rules! lane_wise {
     ($Lanes:ident: $($Trait:ident $method:ident $intrinsic:ident),*) => {$(
@@ -220,7 +240,7 @@ macro_rules! lane_wise {
             #[inline(always)]
             fn $method(self, rhs: $Lanes) -> $Lanes {
                 // SAFETY: see the module documentation.
-                self.zip(rhs, |a, b| unsafe { $intrinsic(a, b) })
+                $Lanes($crate::batch::avx::registers!(i => unsafe { $intrinsic(self.0[i], rhs.0[i]) }))
             }
         }
     )*};
@@ -246,41 +266,31 @@ macro_rules! avx_lanes {
                 $Lanes(bytemuck::cast([value; $count]))
             }
 
-            /// `operation` on each register.
-            #[inline(always)]
-            pub(super) fn map(self, operation: impl Fn($register) -> $register) -> Self {
-                $Lanes([operation(self.0[0]), operation(self.0[1])])
-            }
-
-            /// `operation` on each pair of registers.
-            #[inline(always)]
-            pub(super) fn zip(self, other: Self, operation: impl Fn($register, $register) -> $register) -> Self {
-                $Lanes([operation(self.0[0], other.0[0]), operation(self.0[1], other.0[1])])
-            }
-
             /// Whether the comparison `PREDICATE` (a `_CMP_*` constant) of a lane with `limit`
             /// holds in any lane.
             #[inline(always)]
             pub(super) fn any<const PREDICATE: i32>(self, limit: $t) -> bool {
                 let limit = $Lanes::splat(limit).0[0];
                 // SAFETY: see the module documentation.
-                let mask = |register| unsafe { $mask($cmp::<PREDICATE>(register, limit)) };
-                (mask(self.0[0]) | mask(self.0[1])) != 0
+                let [low, high] = $crate::batch::avx::registers!(i => unsafe { $mask($cmp::<PREDICATE>(self.0[i], limit)) });
+                (low | high) != 0
             }
 
             /// Each lane with its sign bit flipped where `sign`'s lane is negative.
             #[inline(always)]
             pub(super) fn flip_sign_by(self, sign: Self) -> Self {
+                let sign_bit = $Lanes::splat(-0.0).0[0];
                 // SAFETY: see the module documentation.
-                self.zip(sign, |a, sign| unsafe { $xor(a, $and(sign, $Lanes::splat(-0.0).0[0])) })
+                $Lanes($crate::batch::avx::registers!(i => unsafe { $xor(self.0[i], $and(sign.0[i], sign_bit)) }))
             }
 
             /// The lanes of `self` where `other`'s are NaN, else `value`'s (`max`'s NaN rule).
             #[inline(always)]
             fn self_where_nan(self, other: Self, value: Self) -> Self {
                 // SAFETY: see the module documentation.
-                let blend = |i: usize| unsafe { $blend(value.0[i], self.0[i], $cmp::<_CMP_UNORD_Q>(other.0[i], other.0[i])) };
-                $Lanes([blend(0), blend(1)])
+                $Lanes($crate::batch::avx::registers!(i => unsafe {
+                    $blend(value.0[i], self.0[i], $cmp::<_CMP_UNORD_Q>(other.0[i], other.0[i]))
+                }))
             }
         }
 
@@ -302,12 +312,13 @@ macro_rules! avx_lanes {
             #[inline(always)]
             fn sqrt(self) -> Self {
                 // SAFETY: see the module documentation.
-                self.map(|a| unsafe { $sqrt(a) })
+                $Lanes($crate::batch::avx::registers!(i => unsafe { $sqrt(self.0[i]) }))
             }
             #[inline(always)]
             fn abs(self) -> Self {
+                let sign_bit = $Lanes::splat(-0.0).0[0];
                 // SAFETY: see the module documentation.
-                self.zip($Lanes::splat(-0.0), |a, sign| unsafe { $and_not(sign, a) })
+                $Lanes($crate::batch::avx::registers!(i => unsafe { $and_not(sign_bit, self.0[i]) }))
             }
             #[inline(always)]
             fn signum(self) -> Self {
@@ -338,21 +349,19 @@ macro_rules! avx_lanes {
             #[inline(always)]
             fn max(self, other: Self) -> Self {
                 // SAFETY: see the module documentation.
-                self.self_where_nan(other, self.zip(other, |a, b| unsafe { $max(a, b) }))
+                self.self_where_nan(other, $Lanes($crate::batch::avx::registers!(i => unsafe { $max(self.0[i], other.0[i]) })))
             }
             #[inline(always)]
             fn min(self, other: Self) -> Self {
                 // SAFETY: see the module documentation.
-                self.self_where_nan(other, self.zip(other, |a, b| unsafe { $min(a, b) }))
+                self.self_where_nan(other, $Lanes($crate::batch::avx::registers!(i => unsafe { $min(self.0[i], other.0[i]) })))
             }
             #[inline(always)]
             fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
                 // SAFETY: see the module documentation.
-                let blend = |i: usize| unsafe {
-                    let nonnegative = $cmp::<_CMP_GE_OQ>(self.0[i], $zero());
-                    $blend(otherwise.0[i], if_nonnegative.0[i], nonnegative)
-                };
-                $Lanes([blend(0), blend(1)])
+                $Lanes($crate::batch::avx::registers!(i => unsafe {
+                    $blend(otherwise.0[i], if_nonnegative.0[i], $cmp::<_CMP_GE_OQ>(self.0[i], $zero()))
+                }))
             }
         }
     };
