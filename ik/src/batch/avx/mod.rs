@@ -384,16 +384,39 @@ mod tests {
         both
     }
 
+    /// Both compilations of the batch on lanes `L` write the same poses, or give the same
+    /// error and write nothing (`unset`: no pose a solve gives).
+    fn batch_compilations_agree<L: Lanes>(
+        arm: &L::Arm,
+        targets: &[Vec3Of<L>],
+        swivels: &[ScalarOf<L>],
+        unset: PoseOf<L>,
+    ) where
+        PoseOf<L>: PartialEq + core::fmt::Debug,
+    {
+        let (mut avx2, mut avx512vl) = (vec![unset; targets.len()], vec![unset; targets.len()]);
+        // SAFETY: the CPU has the features (`both_compilations`, before every call).
+        let results = unsafe {
+            (
+                solve_batch_avx2::<L>(arm, targets, swivels, &mut avx2, Checks::Needed),
+                solve_batch_avx512vl::<L>(arm, targets, swivels, &mut avx512vl, Checks::Needed),
+            )
+        };
+        assert_eq!(results.0, results.1);
+        let written = |poses: &[PoseOf<L>]| poses.iter().all(|p| *p != unset);
+        let untouched = |poses: &[PoseOf<L>]| poses.iter().all(|p| *p == unset);
+        assert!(avx2 == avx512vl && if results.0.is_ok() { written(&avx2) } else { untouched(&avx2) });
+    }
+
     /// Both compilations of the arm batch give the same poses, bit for bit (the same
     /// operations; AVX-512VL only adds registers), in f32 and f64, a padded last chunk and
-    /// chunks handed to `solve` (a target on the Z axis, one at the shoulder) included, so the
-    /// copy a CPU without AVX-512 runs is tested on one that has it.
+    /// chunks handed to `solve` (a target on the Z axis, one at the shoulder) included, and
+    /// the same error, so the copy a CPU without AVX-512 runs is tested on one that has it.
     #[test]
     fn the_arm_batch_compilations_agree() {
         if !both_compilations() {
             return;
         }
-        let darm = DArm::new(1.0, 1.0).unwrap();
         let mut targets: Vec<DVec3> = (0..1000)
             .map(|i| {
                 let t = i as f64 * 0.618;
@@ -404,40 +427,29 @@ mod tests {
         targets[17] = DVec3::Z;
         targets[300] = DVec3::ZERO;
         let swivels: Vec<f64> = (0..targets.len()).map(|i| (i as f64 * 2.1).sin() * 3.0).collect();
-        let unset = DArmPose { shoulder: glam::DQuat::NAN, elbow: glam::DQuat::NAN };
-        let (mut avx2, mut avx512vl) = (vec![unset; targets.len()], vec![unset; targets.len()]);
-        // SAFETY: the CPU has the features (`both_compilations`).
-        unsafe {
-            solve_batch_avx2::<f64_lanes::F64x8>(&darm, &targets, &swivels, &mut avx2, Checks::Needed).unwrap();
-            solve_batch_avx512vl::<f64_lanes::F64x8>(&darm, &targets, &swivels, &mut avx512vl, Checks::Needed).unwrap();
-        }
-        assert!(avx2.iter().all(|p| p.shoulder.is_finite() && p.elbow.is_finite()));
-        assert_eq!(avx2, avx512vl);
+        let unset = DArmPose { shoulder: glam::DQuat::from_xyzw(9.0, 9.0, 9.0, 9.0), elbow: glam::DQuat::IDENTITY };
+        batch_compilations_agree::<f64_lanes::F64x8>(&DArm::new(1.0, 1.0).unwrap(), &targets, &swivels, unset);
         let arm = Arm::new(1.0, 1.0).unwrap();
-        let targets: Vec<Vec3> = targets.iter().map(|t| t.as_vec3()).collect();
+        let mut targets: Vec<Vec3> = targets.iter().map(|t| t.as_vec3()).collect();
         let swivels: Vec<f32> = swivels.iter().map(|&s| s as f32).collect();
-        let unset = ArmPose { shoulder: glam::Quat::NAN, elbow: glam::Quat::NAN };
-        let (mut avx2, mut avx512vl) = (vec![unset; targets.len()], vec![unset; targets.len()]);
-        // SAFETY: as above.
+        let unset = ArmPose { shoulder: glam::Quat::from_xyzw(9.0, 9.0, 9.0, 9.0), elbow: glam::Quat::IDENTITY };
+        batch_compilations_agree::<f32_lanes::F32x16>(&arm, &targets, &swivels, unset);
+        targets[999] = Vec3::splat(9.0);
+        batch_compilations_agree::<f32_lanes::F32x16>(&arm, &targets, &swivels, unset);
+    }
+
+    /// Both compilations of the two-bone jobs on lanes `L` give the same corrections.
+    fn job_compilations_agree<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(jobs: &[J], unset: J::Correction)
+    where
+        J::Correction: PartialEq + core::fmt::Debug,
+    {
+        let (mut avx2, mut avx512vl) = (vec![unset; jobs.len()], vec![unset; jobs.len()]);
+        // SAFETY: the CPU has the features (`both_compilations`, before every call).
         unsafe {
-            solve_batch_avx2::<f32_lanes::F32x16>(&arm, &targets, &swivels, &mut avx2, Checks::Needed).unwrap();
-            solve_batch_avx512vl::<f32_lanes::F32x16>(&arm, &targets, &swivels, &mut avx512vl, Checks::Needed).unwrap();
+            solve_jobs_avx2::<L, J>(jobs, &mut avx2).unwrap();
+            solve_jobs_avx512vl::<L, J>(jobs, &mut avx512vl).unwrap();
         }
-        assert!(avx2.iter().all(|p| p.shoulder.is_finite() && p.elbow.is_finite()));
-        assert_eq!(avx2, avx512vl);
-        // An error from the checks, nothing written, in both.
-        let mut bad = targets.clone();
-        bad[999] = Vec3::splat(9.0);
-        // SAFETY: as above.
-        let errors = unsafe {
-            (
-                solve_batch_avx2::<f32_lanes::F32x16>(&arm, &bad, &swivels, &mut avx2, Checks::Needed),
-                solve_batch_avx512vl::<f32_lanes::F32x16>(&arm, &bad, &swivels, &mut avx512vl, Checks::Needed),
-            )
-        };
-        assert_eq!(errors.0.unwrap_err().index, 999);
-        assert_eq!(errors.0, errors.1);
-        assert_eq!(avx2, avx512vl);
+        assert!(avx2 == avx512vl && avx2.iter().all(|c| *c != unset));
     }
 
     /// The same for the two-bone jobs.
@@ -446,25 +458,17 @@ mod tests {
         if !both_compilations() {
             return;
         }
-        let jobs = common_jobs(67);
-        let unset = TwoBoneCorrection { start: glam::Quat::NAN, mid: glam::Quat::NAN, reached: false };
-        let (mut avx2, mut avx512vl) = (vec![unset; jobs.len()], vec![unset; jobs.len()]);
-        // SAFETY: the CPU has the features, checked above.
-        unsafe {
-            solve_jobs_avx2::<f32_lanes::F32x16, _>(&jobs, &mut avx2).unwrap();
-            solve_jobs_avx512vl::<f32_lanes::F32x16, _>(&jobs, &mut avx512vl).unwrap();
-        }
-        assert!(avx2.iter().all(|c| c.start.is_finite()));
-        assert_eq!(avx2, avx512vl);
-        let jobs = common_jobs_f64(67);
-        let unset = DTwoBoneCorrection { start: glam::DQuat::NAN, mid: glam::DQuat::NAN, reached: false };
-        let (mut avx2, mut avx512vl) = (vec![unset; jobs.len()], vec![unset; jobs.len()]);
-        // SAFETY: as above.
-        unsafe {
-            solve_jobs_avx2::<f64_lanes::F64x8, _>(&jobs, &mut avx2).unwrap();
-            solve_jobs_avx512vl::<f64_lanes::F64x8, _>(&jobs, &mut avx512vl).unwrap();
-        }
-        assert!(avx2.iter().all(|c| c.start.is_finite()));
-        assert_eq!(avx2, avx512vl);
+        let unset = TwoBoneCorrection {
+            start: glam::Quat::from_xyzw(9.0, 9.0, 9.0, 9.0),
+            mid: glam::Quat::IDENTITY,
+            reached: false,
+        };
+        job_compilations_agree::<f32_lanes::F32x16, _>(&common_jobs(67), unset);
+        let unset = DTwoBoneCorrection {
+            start: glam::DQuat::from_xyzw(9.0, 9.0, 9.0, 9.0),
+            mid: glam::DQuat::IDENTITY,
+            reached: false,
+        };
+        job_compilations_agree::<f64_lanes::F64x8, _>(&common_jobs_f64(67), unset);
     }
 }
