@@ -384,15 +384,14 @@ macro_rules! two_bone {
 
                 // `x · 0` is ±0 for a finite x and NaN otherwise; a sum of ±0s is ±0. Summed
                 // first, four numbers at a time: a sum that overflows says "not sure".
-                let a = self.mid_axis;
-                let quads: &[[$t; 4]; 15] = bytemuck::cast_ref(self);
+                let quads = crate::batch::two_bone::BatchJob::quads(self);
                 let quad = |k: usize| $V4::from_array(quads[k]);
                 let sum = quad(0) + quad(1) + quad(2) + quad(3) + (quad(4) + quad(5) + quad(6) + quad(7))
                     + (quad(8) + quad(9) + quad(10) + quad(11)) + (quad(12) + quad(13) + quad(14));
                 // The lanes' bounds (`QUICK_*`): a unit mid axis; lengths, the hinge's image and
                 // the determinant far from 0 and from overflow; neither bone too short.
                 let sizes = $V4::new(upper_squared, lower_squared, hinge_squared, start_determinant.abs());
-                let axis_squared = a.length_squared();
+                let axis_squared = self.mid_axis.length_squared();
                 let ratio = $Arm::MIN_RATIO;
                 let certain = (sum * 0.0).cmpeq($V4::ZERO).all()
                     && (sizes.cmpge($V4::splat(QUICK_SIZE.0 as $t)) & sizes.cmple($V4::splat(QUICK_SIZE.1 as $t))).all()

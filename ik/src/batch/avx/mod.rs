@@ -55,7 +55,8 @@ pub(in crate::batch) fn solve_batch_f64(
 /// where the CPU has AVX-512VL it runs a copy compiled with it: LLVM then has 32 vector
 /// registers instead of 16 and spills fewer of the lane values (two registers each). The
 /// copy must hold no 512-bit instruction, or the core's clock drops for the whole batch: the
-/// batch's checks stay in the AVX2 copy (LLVM vectorises their loop to 512 bits), the poses
+/// arm batch's checks run in the AVX2 copy on every CPU (LLVM vectorises their loop to 512
+/// bits where it may), the poses
 /// are written one 256-bit store each (LLVM merged pairs of them with 512-bit shuffles), and
 /// a padded last chunk's arrays are made out of line, only for such a chunk. Measured with
 /// `min_time`: `TwoBoneIk::solve_many` 21.8 → 20.2 ns, `solve_many` f32 4.5 → 4.2 ns per
@@ -77,7 +78,8 @@ fn level() -> Option<Level> {
     }
 }
 
-/// The batch on lanes `L` by the best compilation this CPU runs, or `None` without AVX2.
+/// The batch on lanes `L`, or `None` without AVX2: checked by the AVX2 compilation (see
+/// [`Level`]), solved by the best one this CPU runs.
 fn solve_batch_best<L: Lanes>(
     arm: &L::Arm,
     targets: &[Vec3Of<L>],
@@ -85,12 +87,20 @@ fn solve_batch_best<L: Lanes>(
     poses: &mut [PoseOf<L>],
     checks: Checks,
 ) -> Option<Result<(), BatchError>> {
-    Some(match level()? {
-        // SAFETY: the CPU has AVX2, AVX-512F and AVX-512VL (`level`).
-        Level::Avx512Vl => unsafe { solve_batch_avx512vl::<L>(arm, targets, swivels, poses, checks) },
+    let level = level()?;
+    if checks == Checks::Needed {
         // SAFETY: the CPU has AVX2 (`level`).
-        Level::Avx2 => unsafe { solve_batch_avx2::<L>(arm, targets, swivels, poses, checks) },
-    })
+        if let Err(error) = unsafe { check_batch_avx2(arm, targets, swivels) } {
+            return Some(Err(error));
+        }
+    }
+    match level {
+        // SAFETY: the CPU has AVX2, AVX-512F and AVX-512VL (`level`).
+        Level::Avx512Vl => unsafe { solve_chunks_avx512vl::<L>(arm, targets, swivels, poses) },
+        // SAFETY: the CPU has AVX2 (`level`).
+        Level::Avx2 => unsafe { solve_chunks_avx2::<L>(arm, targets, swivels, poses) },
+    }
+    Some(Ok(()))
 }
 
 /// The f32 two-bone jobs on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
@@ -149,44 +159,6 @@ unsafe fn solve_jobs_avx512vl<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     super::two_bone::solve_jobs::<L, J>(jobs, corrections)
 }
 
-/// The batch (its checks too) compiled with AVX2 enabled, `#[inline(always)]` callees included.
-///
-/// # Safety
-///
-/// The CPU must have AVX2.
-#[target_feature(enable = "avx2")]
-unsafe fn solve_batch_avx2<L: Lanes>(
-    arm: &L::Arm,
-    targets: &[Vec3Of<L>],
-    swivels: &[ScalarOf<L>],
-    poses: &mut [PoseOf<L>],
-    checks: Checks,
-) -> Result<(), BatchError> {
-    super::solve_batch::<L>(arm, targets, swivels, poses, checks)
-}
-
-/// [`solve_batch_avx2`] with its chunks compiled with AVX-512VL as well, its checks not (see
-/// [`Level`]).
-///
-/// # Safety
-///
-/// The CPU must have AVX2, AVX-512F and AVX-512VL.
-unsafe fn solve_batch_avx512vl<L: Lanes>(
-    arm: &L::Arm,
-    targets: &[Vec3Of<L>],
-    swivels: &[ScalarOf<L>],
-    poses: &mut [PoseOf<L>],
-    checks: Checks,
-) -> Result<(), BatchError> {
-    if checks == Checks::Needed {
-        // SAFETY: the caller's: the CPU has AVX2.
-        unsafe { check_batch_avx2(arm, targets, swivels) }?;
-    }
-    // SAFETY: the caller's: the CPU has AVX2, AVX-512F and AVX-512VL.
-    unsafe { solve_chunks_avx512vl::<L>(arm, targets, swivels, poses) };
-    Ok(())
-}
-
 /// The batch's checks compiled with AVX2 enabled.
 ///
 /// # Safety
@@ -197,7 +169,23 @@ unsafe fn check_batch_avx2<A: BatchArm>(arm: &A, targets: &[A::Vec3], swivels: &
     super::check_batch(arm, targets, swivels, 0)
 }
 
-/// The batch's chunks (checked already) compiled with AVX2 and AVX-512VL enabled.
+/// The batch's chunks (checked already) compiled with AVX2 enabled, `#[inline(always)]`
+/// callees included.
+///
+/// # Safety
+///
+/// The CPU must have AVX2.
+#[target_feature(enable = "avx2")]
+unsafe fn solve_chunks_avx2<L: Lanes>(
+    arm: &L::Arm,
+    targets: &[Vec3Of<L>],
+    swivels: &[ScalarOf<L>],
+    poses: &mut [PoseOf<L>],
+) {
+    super::solve_chunks::<L>(arm, targets, swivels, poses)
+}
+
+/// [`solve_chunks_avx2`] compiled with AVX-512VL as well (see [`Level`]).
 ///
 /// # Safety
 ///
@@ -384,9 +372,9 @@ mod tests {
         both
     }
 
-    /// Both compilations of the batch on lanes `L` write the same poses, or give the same
-    /// error and write nothing (`unset`: no pose a solve gives).
-    fn batch_compilations_agree<L: Lanes>(
+    /// Both compilations of the batch's chunks on lanes `L` write the same poses, every one
+    /// (`unset`: no pose a solve gives), for checked targets.
+    fn chunk_compilations_agree<L: Lanes>(
         arm: &L::Arm,
         targets: &[Vec3Of<L>],
         swivels: &[ScalarOf<L>],
@@ -396,22 +384,19 @@ mod tests {
     {
         let (mut avx2, mut avx512vl) = (vec![unset; targets.len()], vec![unset; targets.len()]);
         // SAFETY: the CPU has the features (`both_compilations`, before every call).
-        let results = unsafe {
-            (
-                solve_batch_avx2::<L>(arm, targets, swivels, &mut avx2, Checks::Needed),
-                solve_batch_avx512vl::<L>(arm, targets, swivels, &mut avx512vl, Checks::Needed),
-            )
-        };
-        assert_eq!(results.0, results.1);
-        let written = |poses: &[PoseOf<L>]| poses.iter().all(|p| *p != unset);
-        let untouched = |poses: &[PoseOf<L>]| poses.iter().all(|p| *p == unset);
-        assert!(avx2 == avx512vl && if results.0.is_ok() { written(&avx2) } else { untouched(&avx2) });
+        unsafe {
+            check_batch_avx2(arm, targets, swivels).unwrap();
+            solve_chunks_avx2::<L>(arm, targets, swivels, &mut avx2);
+            solve_chunks_avx512vl::<L>(arm, targets, swivels, &mut avx512vl);
+        }
+        assert!(avx2 == avx512vl && avx2.iter().all(|p| *p != unset));
     }
 
     /// Both compilations of the arm batch give the same poses, bit for bit (the same
     /// operations; AVX-512VL only adds registers), in f32 and f64, a padded last chunk and
-    /// chunks handed to `solve` (a target on the Z axis, one at the shoulder) included, and
-    /// the same error, so the copy a CPU without AVX-512 runs is tested on one that has it.
+    /// chunks handed to `solve` (a target on the Z axis, one at the shoulder) included, so the
+    /// copy a CPU without AVX-512 runs is tested on one that has it; and a check's error
+    /// leaves every pose unwritten.
     #[test]
     fn the_arm_batch_compilations_agree() {
         if !both_compilations() {
@@ -428,14 +413,17 @@ mod tests {
         targets[300] = DVec3::ZERO;
         let swivels: Vec<f64> = (0..targets.len()).map(|i| (i as f64 * 2.1).sin() * 3.0).collect();
         let unset = DArmPose { shoulder: glam::DQuat::from_xyzw(9.0, 9.0, 9.0, 9.0), elbow: glam::DQuat::IDENTITY };
-        batch_compilations_agree::<f64_lanes::F64x8>(&DArm::new(1.0, 1.0).unwrap(), &targets, &swivels, unset);
+        chunk_compilations_agree::<f64_lanes::F64x8>(&DArm::new(1.0, 1.0).unwrap(), &targets, &swivels, unset);
         let arm = Arm::new(1.0, 1.0).unwrap();
         let mut targets: Vec<Vec3> = targets.iter().map(|t| t.as_vec3()).collect();
         let swivels: Vec<f32> = swivels.iter().map(|&s| s as f32).collect();
         let unset = ArmPose { shoulder: glam::Quat::from_xyzw(9.0, 9.0, 9.0, 9.0), elbow: glam::Quat::IDENTITY };
-        batch_compilations_agree::<f32_lanes::F32x16>(&arm, &targets, &swivels, unset);
+        chunk_compilations_agree::<f32_lanes::F32x16>(&arm, &targets, &swivels, unset);
         targets[999] = Vec3::splat(9.0);
-        batch_compilations_agree::<f32_lanes::F32x16>(&arm, &targets, &swivels, unset);
+        let mut poses = vec![unset; targets.len()];
+        let error = solve_batch_best::<f32_lanes::F32x16>(&arm, &targets, &swivels, &mut poses, Checks::Needed);
+        assert_eq!(error.unwrap().unwrap_err().index, 999);
+        assert!(poses.iter().all(|p| *p == unset));
     }
 
     /// Both compilations of the two-bone jobs on lanes `L` give the same corrections.
