@@ -8,12 +8,21 @@
 //! [`crate::peers`], and `tests/agree.rs` checks, through the same [`Visitor`] interface,
 //! every pose that each listed implementation writes (and that none of those files
 //! has a timing loop of its own).
+//!
+//! Every timed run also gets the same inputs in a fresh order ([`Shuffled`]): run after run
+//! over one fixed sequence, the branch predictor learns the sequence's outcomes, and every
+//! implementation with data-dependent branches looks faster than it is for a caller whose
+//! targets are new (1024 targets in one order: `cga` 29 ns, `conventional` 44; 32 768
+//! distinct targets in one order: 44 and 75 — a user's rig solves new targets every frame).
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use criterion::measurement::WallTime;
 use criterion::BenchmarkGroup;
+use rand::rngs::SmallRng;
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
 
 /// Receives every implementation of one precision, one after the other, each as a function
 /// that solves `targets[i]`, `swivels[i]` into `poses[i]` for every `i`.
@@ -83,6 +92,75 @@ pub fn run_once<V, S, P>(
     black_box(&*poses);
 }
 
+/// The targets and swivels of a timed run, the same pairs in a new order each run, from a
+/// fixed seed (the same orders on every machine). The reordering is not timed.
+///
+/// ```
+/// let (targets, swivels) = ([1, 2, 3, 4, 5, 6, 7, 8], [10, 20, 30, 40, 50, 60, 70, 80]);
+/// let mut inputs = benches::timing::Shuffled::new(&targets, &swivels);
+/// let (first_targets, first_swivels) = {
+///     let (t, s) = inputs.next_order();
+///     (t.to_vec(), s.to_vec())
+/// };
+/// // Every pair kept, each target with its swivel.
+/// assert!(first_targets.iter().zip(&first_swivels).all(|(t, s)| *s == 10 * t));
+/// let mut sorted = first_targets.clone();
+/// sorted.sort();
+/// assert_eq!(sorted, targets);
+/// // The next run's order is another one.
+/// assert_ne!(inputs.next_order().0, &first_targets[..]);
+/// ```
+pub struct Shuffled<'i, V, S> {
+    targets: &'i [V],
+    swivels: &'i [S],
+    order: Vec<usize>,
+    run_targets: Vec<V>,
+    run_swivels: Vec<S>,
+    random: SmallRng,
+}
+
+impl<'i, V: Clone, S: Clone> Shuffled<'i, V, S> {
+    /// The pairs `(targets[i], swivels[i])`, to be reordered before each run.
+    ///
+    /// # Panics
+    ///
+    /// When the slices' lengths differ.
+    pub fn new(targets: &'i [V], swivels: &'i [S]) -> Self {
+        assert_eq!(targets.len(), swivels.len(), "a swivel per target");
+        Shuffled {
+            targets,
+            swivels,
+            order: (0..targets.len()).collect(),
+            run_targets: targets.to_vec(),
+            run_swivels: swivels.to_vec(),
+            random: SmallRng::seed_from_u64(2006),
+        }
+    }
+
+    /// The next run's inputs: the same pairs, freshly shuffled.
+    pub fn next_order(&mut self) -> (&[V], &[S]) {
+        self.order.shuffle(&mut self.random);
+        for ((target, swivel), &i) in self.run_targets.iter_mut().zip(&mut self.run_swivels).zip(&self.order) {
+            *target = self.targets[i].clone();
+            *swivel = self.swivels[i].clone();
+        }
+        (&self.run_targets, &self.run_swivels)
+    }
+}
+
+/// One timed run on the next order of `inputs` (the reordering not timed).
+#[inline(always)]
+fn timed_run<V: Clone, S: Clone, P>(
+    solve_all: &mut impl FnMut(&[V], &[S], &mut [P]),
+    inputs: &mut Shuffled<'_, V, S>,
+    poses: &mut [P],
+) -> Duration {
+    let (targets, swivels) = inputs.next_order();
+    let start = Instant::now();
+    run_once(solve_all, targets, swivels, poses);
+    start.elapsed()
+}
+
 /// A [`Visitor`] that adds a criterion benchmark per implementation to `group`, over the given
 /// inputs (whose count is the group's throughput).
 pub struct Criterion<'g, 'c, 'i, V, S, P> {
@@ -96,10 +174,13 @@ pub struct Criterion<'g, 'c, 'i, V, S, P> {
     pub poses: Vec<P>,
 }
 
-impl<V, S, P> Visitor<V, S, P> for Criterion<'_, '_, '_, V, S, P> {
+impl<V: Clone, S: Clone, P> Visitor<V, S, P> for Criterion<'_, '_, '_, V, S, P> {
     fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[V], &[S], &mut [P])) {
-        let (targets, swivels, poses) = (self.targets, self.swivels, &mut self.poses);
-        self.group.bench_function(name, |b| b.iter(|| run_once(&mut solve_all, targets, swivels, poses)));
+        let mut inputs = Shuffled::new(self.targets, self.swivels);
+        let poses = &mut self.poses;
+        self.group.bench_function(name, |b| {
+            b.iter_custom(|runs| (0..runs).map(|_| timed_run(&mut solve_all, &mut inputs, poses)).sum())
+        });
     }
 }
 
@@ -120,23 +201,22 @@ pub struct MinTime<'i, V, S, P> {
     pub best: Vec<(&'static str, f64)>,
 }
 
-impl<V, S, P> Visitor<V, S, P> for MinTime<'_, V, S, P> {
+impl<V: Clone, S: Clone, P> Visitor<V, S, P> for MinTime<'_, V, S, P> {
     fn visit(&mut self, name: &'static str, mut solve_all: impl FnMut(&[V], &[S], &mut [P])) {
         if !self.selected.is_empty() && !self.selected.iter().any(|s| s == name) {
             return;
         }
-        let mut best = Duration::MAX;
-        for _ in 0..self.runs {
-            let start = Instant::now();
-            run_once(&mut solve_all, self.targets, self.swivels, &mut self.poses);
-            best = best.min(start.elapsed());
-        }
+        let mut inputs = Shuffled::new(self.targets, self.swivels);
+        let best = (0..self.runs).map(|_| timed_run(&mut solve_all, &mut inputs, &mut self.poses)).min();
+        let best = best.unwrap_or(Duration::ZERO);
         self.best.push((name, best.as_secs_f64() * 1e9 / self.targets.len().max(1) as f64));
     }
 }
 
 /// A [`Visitor`] that runs the implementation called `name` `runs` times and no other (for
 /// `valgrind --tool=callgrind`, whose instruction counts are stable on a shared machine).
+/// In one fixed order: a solve's instructions do not depend on the order, and reordering
+/// would add its own to the count.
 pub struct Repeat<'i, V, S, P> {
     /// The implementation to run.
     pub name: String,

@@ -110,6 +110,37 @@ fn no_timing_loop_outside_the_timing_module() {
     }
 }
 
+/// The timed visitors hand every run the same target–swivel pairs in a new order (a fixed
+/// order replayed run after run lets the branch predictor learn its outcomes, and branchy
+/// solvers look faster than on new targets).
+#[test]
+fn every_timed_run_gets_the_inputs_in_a_new_order() {
+    let targets: Vec<u32> = (0..256).collect();
+    let swivels: Vec<u32> = targets.iter().map(|t| t + 1000).collect();
+    let mut orders: Vec<Vec<u32>> = Vec::new();
+    let mut visitor = benches::timing::MinTime {
+        runs: 4,
+        selected: Vec::new(),
+        targets: &targets,
+        swivels: &swivels,
+        poses: vec![0u32; targets.len()],
+        best: Vec::new(),
+    };
+    visitor.visit("record", |t: &[u32], s: &[u32], p: &mut [u32]| {
+        assert!(t.iter().zip(s).all(|(t, s)| *s == t + 1000), "a target kept its swivel");
+        p.copy_from_slice(t);
+        orders.push(t.to_vec());
+    });
+    assert_eq!(orders.len(), 4);
+    for (k, order) in orders.iter().enumerate() {
+        let mut sorted = order.clone();
+        sorted.sort();
+        assert_eq!(sorted, targets, "run {k} solves every target once");
+        assert!(orders[..k].iter().all(|earlier| earlier != order), "run {k} repeats an earlier order");
+        assert_ne!(order, &targets, "run {k} is in the inputs' own order");
+    }
+}
+
 /// The two-bone rows write every correction, and each is `TwoBoneIk::solve`'s for its job (to
 /// rounding) —
 /// which puts the chain's end on the target (`ik/tests/two_bone.rs`).
