@@ -44,12 +44,13 @@ pub trait Scalar:
     fn max(self, other: Self) -> Self;
     /// The smaller of two values (the other one if either is NaN, as `f64::min`).
     fn min(self, other: Self) -> Self;
-    /// `if_nonnegative` where `self ≥ 0` (`-0` included), else `otherwise` (NaN too).
+    /// `if_nonnegative` where `self ≥ 0` (`-0` included), else `otherwise` (NaN too). For
+    /// `f32` and `f64` without a branch (a data-dependent branch mispredicts on new inputs).
     fn select(self, if_nonnegative: Self, otherwise: Self) -> Self;
 }
 
 macro_rules! float_scalar {
-    ($t:ty) => {
+    ($t:ty, $v:ty) => {
         impl Scalar for $t {
             #[inline(always)]
             fn from_f64(value: f64) -> Self {
@@ -97,21 +98,21 @@ macro_rules! float_scalar {
             }
             #[inline(always)]
             fn select(self, if_nonnegative: Self, otherwise: Self) -> Self {
-                // LLVM picks a blend or a branch. Measured on the `ik` block (whole poses
-                // consumed): forcing a blend (SSE masks) was slower in f32 and f64, and
-                // `core::hint::select_unpredictable` changed nothing.
-                if self >= 0.0 {
-                    if_nonnegative
-                } else {
-                    otherwise
-                }
+                // A mask on one lane of a SIMD register, not `if`: LLVM makes a scalar float
+                // select a branch (so does `core::hint::select_unpredictable`, and so do bit
+                // masks on the floats' bits), and a block's selects depend on the data, so
+                // on inputs the predictor has not learnt it mispredicts about every other
+                // time: the `ik` block 42 → 36 ns (f32), 47 → 40 (f64) on targets in a fresh
+                // order each run. (On one order replayed, the branches looked faster.)
+                let mask = <$v>::splat(self).simd_ge(<$v>::ZERO);
+                mask.bitselect(<$v>::splat(if_nonnegative), <$v>::splat(otherwise)).to_array()[0]
             }
         }
     };
 }
 
-float_scalar!(f32);
-float_scalar!(f64);
+float_scalar!(f32, wide::f32x4);
+float_scalar!(f64, wide::f64x2);
 
 /// `Scalar` for a `wide` lane type, lane by lane (with the `wide` feature).
 macro_rules! wide_scalar {
