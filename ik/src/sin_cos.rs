@@ -51,8 +51,7 @@ pub(crate) fn sin_cos_f32(angle: f32) -> (f32, f32) {
     let x = x - y * p2;
     let x = x - y * p3;
     let x2 = x * x;
-    let (sine, cosine) = polynomials_f32(x, x2);
-    let (sine, cosine) = if quadrant & 1 == 1 { (cosine, sine) } else { (sine, cosine) };
+    let (sine, cosine) = swapped_if_odd_f32(polynomials_f32(x, x2), quadrant);
     // The signs follow the quadrant (and the angle's).
     let sine_sign = ((quadrant as u32) << 30) ^ angle.to_bits();
     let sine = f32::from_bits(sine.to_bits() ^ (sine_sign & 0x8000_0000));
@@ -61,6 +60,17 @@ pub(crate) fn sin_cos_f32(angle: f32) -> (f32, f32) {
 }
 
 /// [`polynomials_f64`] for f32 (lanes 0 and 1 of `wide`'s `f32x4`; f32 solve 30.3 → 29.8 ns).
+/// `(sine, cosine)`, swapped where `quadrant` is odd, without a branch (by SSE masks: LLVM
+/// makes a scalar select a branch, which mispredicts every other solve on new angles).
+#[inline(always)]
+fn swapped_if_odd_f32((sine, cosine): (f32, f32), quadrant: i32) -> (f32, f32) {
+    use wide::f32x4;
+    let odd = f32x4::splat((quadrant & 1) as f32).simd_gt(f32x4::ZERO);
+    let [sine, cosine, _, _] =
+        odd.bitselect(f32x4::from([cosine, sine, 0.0, 0.0]), f32x4::from([sine, cosine, 0.0, 0.0])).to_array();
+    (sine, cosine)
+}
+
 #[inline(always)]
 fn polynomials_f32(x: f32, x2: f32) -> (f32, f32) {
     use wide::f32x4;
