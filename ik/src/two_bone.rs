@@ -243,10 +243,10 @@ macro_rules! two_bone {
                 // upper arm onto its direction, −X onto the hinge (made perpendicular to it).
                 // The mid correction bends the chain as the solved pose's elbow does, so the
                 // solved chain is that rest arm turned by the pose's shoulder: the model-space
-                // correction is `pose.shoulder · current⁻¹`.
+                // correction is `pose.shoulder · current⁻¹` (up to a scale, normalised below).
                 let along = upper / l1;
                 let across = hinge.reject_from_normalized(along).try_normalize().unwrap_or_else(|| along.any_orthonormal_vector());
-                let current = $Quat::from_rotation_axes((-across).into(), across.cross(along).into(), along.into());
+                let current = frame_rotation(-across, across.cross(along), along);
                 let model = pose.shoulder * current.conjugate();
                 // A hinge that is not perpendicular to both bones bends the forearm out of the
                 // plane the kernel solved in: the end would miss by about the skew angle times
@@ -254,6 +254,8 @@ macro_rules! two_bone {
                 // wrist, it misses only in distance, by the square of that angle.
                 let skewed = hinge.dot(upper).abs() > PARALLEL * l1 || hinge.dot(lower).abs() > PARALLEL * l2;
                 let model = if skewed {
+                    // Unit for glam's rotation of a vector (`current` is not).
+                    let model = model.normalize();
                     let (h, c, s) = (hinge, cos_turn, sin_turn);
                     let lower_bent = lower * c + h.cross(lower) * s + h * (h.dot(lower) * (1.0 - c));
                     let (_, wrist) = arm.forward(&pose);
@@ -544,6 +546,29 @@ macro_rules! two_bone {
         #[inline(always)]
         fn linear_determinant(m: &$Mat4) -> $t {
             $point(m.x_axis).dot($point(m.y_axis).cross($point(m.z_axis)))
+        }
+
+        /// The rotation whose matrix has the orthonormal columns `x`, `y`, `z`, up to sign and
+        /// scale (the caller normalises): of the four rows of the symmetric matrix `4 q qᵀ`,
+        /// each a multiple of `q`, one whose diagonal entry is at least 1 — glam's
+        /// `from_rotation_axes` choice, here by selects instead of branches (a chain's frame
+        /// is as often in one case as another, so branches mispredict) and with no square
+        /// root or division.
+        #[inline(always)]
+        fn frame_rotation(x: $V, y: $V, z: $V) -> $Quat {
+            let (m00, m01, m02) = (x.x, x.y, x.z);
+            let (m10, m11, m12) = (y.x, y.y, y.z);
+            let (m20, m21, m22) = (z.x, z.y, z.z);
+            let row_x = $V4::new(1.0 + m00 - m11 - m22, m01 + m10, m02 + m20, m12 - m21);
+            let row_y = $V4::new(m01 + m10, 1.0 - m00 + m11 - m22, m12 + m21, m20 - m02);
+            let row_z = $V4::new(m02 + m20, m12 + m21, 1.0 - m00 - m11 + m22, m01 - m10);
+            let row_w = $V4::new(m12 - m21, m20 - m02, m01 - m10, 1.0 + m00 + m11 + m22);
+            // x² + y² ≥ z² + w² where m22 ≤ 0; then x² ≥ y² where m11 ≤ m00, z² ≥ w² where
+            // m11 + m00 ≤ 0.
+            let at_most = |a: $t, b: $t| $V4::splat(a).cmple($V4::splat(b));
+            let xy = $V4::select(at_most(m11, m00), row_x, row_y);
+            let zw = $V4::select(at_most(m11 + m00, 0.0), row_z, row_w);
+            $Quat::from_vec4($V4::select(at_most(m22, 0.0), xy, zw))
         }
 
         /// The same rotation with `w ≥ 0`, unit.
