@@ -92,8 +92,16 @@ pub fn run_once<V, S, P>(
     black_box(&*poses);
 }
 
+/// From this many pairs on, [`Shuffled`] keeps the inputs' own order: one pass is then more
+/// branch outcomes than a predictor holds (32 768 targets in one order already time as 100 000
+/// do), and rewriting that many inputs before each run would only move them between the
+/// cores' caches (the parallel rows' 100 000 targets: 2 threads 5.4 instead of 3.1 ns per
+/// target, the inputs dirty in the other core's cache).
+pub const UNLEARNT: usize = 65_536;
+
 /// The targets and swivels of a timed run, the same pairs in a new order each run, from a
-/// fixed seed (the same orders on every machine). The reordering is not timed.
+/// fixed seed (the same orders on every machine), below [`UNLEARNT`] pairs. The reordering
+/// is not timed.
 ///
 /// ```
 /// let (targets, swivels) = ([1, 2, 3, 4, 5, 6, 7, 8], [10, 20, 30, 40, 50, 60, 70, 80]);
@@ -131,14 +139,18 @@ impl<'i, V: Clone, S: Clone> Shuffled<'i, V, S> {
             targets,
             swivels,
             order: (0..targets.len()).collect(),
-            run_targets: targets.to_vec(),
-            run_swivels: swivels.to_vec(),
+            run_targets: if targets.len() < UNLEARNT { targets.to_vec() } else { Vec::new() },
+            run_swivels: if targets.len() < UNLEARNT { swivels.to_vec() } else { Vec::new() },
             random: SmallRng::seed_from_u64(2006),
         }
     }
 
-    /// The next run's inputs: the same pairs, freshly shuffled.
+    /// The next run's inputs: the same pairs, freshly shuffled — or in their own order from
+    /// [`UNLEARNT`] pairs on.
     pub fn next_order(&mut self) -> (&[V], &[S]) {
+        if self.targets.len() >= UNLEARNT {
+            return (self.targets, self.swivels);
+        }
         self.order.shuffle(&mut self.random);
         for ((target, swivel), &i) in self.run_targets.iter_mut().zip(&mut self.run_swivels).zip(&self.order) {
             *target = self.targets[i].clone();
