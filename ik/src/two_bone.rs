@@ -286,7 +286,8 @@ macro_rules! two_bone {
                 if self.weight >= 1.0 {
                     return Ok($Correction { start, mid, reached });
                 }
-                let blend = |q: $Quat| canonical($Quat::IDENTITY.lerp(q, self.weight));
+                // glam's lerp normalises; with both ends' w ≥ 0 and 0 < weight < 1, so is w.
+                let blend = |q: $Quat| $Quat::IDENTITY.lerp(q, self.weight);
                 Ok($Correction { start: blend(start), mid: blend(mid), reached: false })
             }
 
