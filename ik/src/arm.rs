@@ -247,7 +247,7 @@ impl<T: Precision> ArmOf<T> {
     fn kernel_unless_rare(&self, d: T, n: [T; 3], pw: impl FnOnce() -> [T; 3], sin_cos: (T, T)) -> Quaternions<T> {
         if self.unit.prescale != T::from_f64(1.0)
             || d < T::ZERO_WRIST
-            || (n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS)
+            || on_z_axis(n)
         {
             return self.solve_rare(pw(), sin_cos);
         }
@@ -273,7 +273,7 @@ impl<T: Precision> ArmOf<T> {
         // On the Z axis the +Z swivel reference is undefined: the target is turned by a
         // quarter turn about +X, exactly ((x, y, z) → (x, −z, y)), so the kernel's +Z
         // stands for the world's +Y, and the shoulder is turned back.
-        let turned = n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS;
+        let turned = on_z_axis(n);
         let n = if turned { [n[0], -n[2], n[1]] } else { n };
         self.kernel(d, n, sin_cos, turned)
     }
@@ -304,6 +304,13 @@ impl<T: Precision> ArmOf<T> {
     }
 }
 
+/// Whether the unit direction `n` is on the Z axis as far as the swivel's `+Z` reference is
+/// concerned (the plane through it and `+Z` is then too ill-defined to use).
+#[inline(always)]
+fn on_z_axis<T: Precision>(n: [T; 3]) -> bool {
+    n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS
+}
+
 /// `turn⁻¹ · q` for the quarter turn about +X that took the world's +Y onto the kernel's +Z
 /// (`turn = (√½, 0, 0, √½)`): written out, `√½ (x − w, y + z, z − y, w + x)`.
 fn turned_back<T: Precision>([x, y, z, w]: [T; 4]) -> [T; 4] {
@@ -321,7 +328,7 @@ fn turned_back<T: Precision>([x, y, z, w]: [T; 4]) -> [T; 4] {
 /// from `−Y`.
 pub(crate) fn swivel_sin_cos_towards<T: Precision>(axis: [T; 3], side: [T; 3]) -> (T, T) {
     let along = dot(side, axis);
-    let (sin, cos) = if axis[0].abs().max(axis[1].abs()) <= T::AXIS {
+    let (sin, cos) = if on_z_axis(axis) {
         // r = +Y: axis × r = (−axis.z, 0, axis.x).
         (side[2] * axis[0] - side[0] * axis[2], side[1] - axis[1] * along)
     } else {
