@@ -1,7 +1,8 @@
 //! The paper's question for this project: how fast is arm IK written in CGA, next to the IKAN
 //! way, careful glam code and the GA libraries a user would pick? One run, the same 1024
-//! targets and swivels for every implementation ([`benches::peers`]); criterion reports the
-//! time per solve (`Throughput::Elements`). Every run writes every pose and consumes them all
+//! targets and swivels for every implementation ([`benches::peers`]), in a fresh order each
+//! timed run (so that the branch predictor cannot learn them); criterion reports the time per
+//! solve (`Throughput::Elements`). Every run writes every pose and consumes them all
 //! ([`benches::timing`]).
 //!
 //! The parallel rows solve 100 000 targets per run; the two-bone rows 1024 skeleton chains
