@@ -245,10 +245,7 @@ impl<T: Precision> ArmOf<T> {
     /// the target made).
     #[inline(always)]
     fn kernel_unless_rare(&self, d: T, n: [T; 3], pw: impl FnOnce() -> [T; 3], sin_cos: (T, T)) -> Quaternions<T> {
-        if self.unit.prescale != T::from_f64(1.0)
-            || d < T::ZERO_WRIST
-            || on_z_axis(n)
-        {
+        if self.unit.prescale != T::from_f64(1.0) || d < T::ZERO_WRIST || on_z_axis(n) {
             return self.solve_rare(pw(), sin_cos);
         }
         self.kernel(d, n, sin_cos, false)
