@@ -204,3 +204,41 @@ wide_scalar!(
 /// ```
     f64x4, f64
 );
+
+#[cfg(test)]
+mod tests {
+    use super::Scalar;
+    use core::hint::black_box;
+
+    /// The masks pick exactly `if self >= 0 { a } else { b }`, bit for bit (a `-0` or a NaN
+    /// payload among the values comes through), for conditions the optimiser cannot see.
+    #[test]
+    fn float_select_is_the_comparison_bit_for_bit() {
+        macro_rules! check {
+            ($t:ty) => {
+                let conditions = [
+                    0.0,
+                    -0.0,
+                    1.0,
+                    -1.0,
+                    <$t>::MIN_POSITIVE,
+                    -<$t>::MIN_POSITIVE,
+                    <$t>::INFINITY,
+                    <$t>::NEG_INFINITY,
+                    <$t>::NAN,
+                    -<$t>::NAN,
+                ];
+                let values = [(1.5, -2.5), (-0.0, 0.0), (<$t>::from_bits(<$t>::NAN.to_bits() | 7), <$t>::MAX)];
+                for c in conditions {
+                    for (a, b) in values {
+                        let picked = black_box(c).select(black_box(a), black_box(b));
+                        let expected = if c >= 0.0 { a } else { b };
+                        assert_eq!(picked.to_bits(), expected.to_bits(), "select({c}, {a}, {b})");
+                    }
+                }
+            };
+        }
+        check!(f32);
+        check!(f64);
+    }
+}
