@@ -1,6 +1,7 @@
 //! Quick A/B timing on a shared, noisy machine: the minimum over 2000 runs of 1024 solves (each
-//! run the same inputs in a fresh order, as in the benchmark), one implementation after the other (run one per process to compare two builds: interleaving
-//! them in one process slows all of them). For deciding between two versions of the code;
+//! run the same inputs in a fresh order, as in the benchmark), one implementation after the
+//! other (run one per process to compare two builds: interleaving them in one process slows
+//! all of them). For deciding between two versions of the code;
 //! the README's numbers come from criterion. The same implementations and the same timing
 //! loop as the benchmark ([`benches::peers`], [`benches::timing`]).
 //!

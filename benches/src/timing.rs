@@ -121,9 +121,15 @@ pub const UNLEARNT: usize = 65_536;
 pub struct Shuffled<'i, V, S> {
     targets: &'i [V],
     swivels: &'i [S],
+    /// The order and the reordered copies, below [`UNLEARNT`] pairs.
+    reordered: Option<Reordered<V, S>>,
+}
+
+/// [`Shuffled`]'s working state.
+struct Reordered<V, S> {
     order: Vec<usize>,
-    run_targets: Vec<V>,
-    run_swivels: Vec<S>,
+    targets: Vec<V>,
+    swivels: Vec<S>,
     random: SmallRng,
 }
 
@@ -135,28 +141,25 @@ impl<'i, V: Clone, S: Clone> Shuffled<'i, V, S> {
     /// When the slices' lengths differ.
     pub fn new(targets: &'i [V], swivels: &'i [S]) -> Self {
         assert_eq!(targets.len(), swivels.len(), "a swivel per target");
-        Shuffled {
-            targets,
-            swivels,
+        let reordered = (targets.len() < UNLEARNT).then(|| Reordered {
             order: (0..targets.len()).collect(),
-            run_targets: if targets.len() < UNLEARNT { targets.to_vec() } else { Vec::new() },
-            run_swivels: if targets.len() < UNLEARNT { swivels.to_vec() } else { Vec::new() },
+            targets: targets.to_vec(),
+            swivels: swivels.to_vec(),
             random: SmallRng::seed_from_u64(2006),
-        }
+        });
+        Shuffled { targets, swivels, reordered }
     }
 
     /// The next run's inputs: the same pairs, freshly shuffled — or in their own order from
     /// [`UNLEARNT`] pairs on.
     pub fn next_order(&mut self) -> (&[V], &[S]) {
-        if self.targets.len() >= UNLEARNT {
-            return (self.targets, self.swivels);
-        }
-        self.order.shuffle(&mut self.random);
-        for ((target, swivel), &i) in self.run_targets.iter_mut().zip(&mut self.run_swivels).zip(&self.order) {
+        let Some(run) = &mut self.reordered else { return (self.targets, self.swivels) };
+        run.order.shuffle(&mut run.random);
+        for ((target, swivel), &i) in run.targets.iter_mut().zip(&mut run.swivels).zip(&run.order) {
             *target = self.targets[i].clone();
             *swivel = self.swivels[i].clone();
         }
-        (&self.run_targets, &self.run_swivels)
+        (&run.targets, &run.swivels)
     }
 }
 
