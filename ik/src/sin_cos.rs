@@ -59,9 +59,10 @@ pub(crate) fn sin_cos_f32(angle: f32) -> (f32, f32) {
     (sine, f32::from_bits(cosine.to_bits() ^ cosine_sign))
 }
 
-/// [`polynomials_f64`] for f32 (lanes 0 and 1 of `wide`'s `f32x4`; f32 solve 30.3 → 29.8 ns).
 /// `(sine, cosine)`, swapped where `quadrant` is odd, without a branch (by SSE masks: LLVM
-/// makes a scalar select a branch, which mispredicts every other solve on new angles).
+/// makes a scalar select a branch, which mispredicts every other solve on new angles). One
+/// mask on both lanes: two `Scalar::select`s measured 34.9 → 35.5 ns. (The f64 form's `if`
+/// LLVM compiles without a branch.)
 #[inline(always)]
 fn swapped_if_odd_f32((sine, cosine): (f32, f32), quadrant: i32) -> (f32, f32) {
     use wide::f32x4;
@@ -71,6 +72,7 @@ fn swapped_if_odd_f32((sine, cosine): (f32, f32), quadrant: i32) -> (f32, f32) {
     (sine, cosine)
 }
 
+/// [`polynomials_f64`] for f32 (lanes 0 and 1 of `wide`'s `f32x4`; f32 solve 30.3 → 29.8 ns).
 #[inline(always)]
 fn polynomials_f32(x: f32, x2: f32) -> (f32, f32) {
     use wide::f32x4;

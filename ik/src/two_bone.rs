@@ -554,7 +554,9 @@ macro_rules! two_bone {
         /// each a multiple of `q`, one whose diagonal entry is at least 1 — glam's
         /// `from_rotation_axes` choice, here by selects instead of branches (a chain's frame
         /// is as often in one case as another, so branches mispredict) and with no square
-        /// root or division.
+        /// root or division. Not the lanes' `Q::from_columns` on plain floats: its twelve
+        /// scalar selects (one per component and choice) against three of four-wide rows here
+        /// measured 90.4 → 96.4 ns per chain.
         #[inline(always)]
         fn frame_rotation(x: $V, y: $V, z: $V) -> $Quat {
             let (m00, m01, m02) = (x.x, x.y, x.z);
