@@ -1,38 +1,7 @@
-//! Analytic inverse kinematics of a human-like arm, written in conformal geometric algebra.
-//!
-//! This is the algorithm of Hildenbrand, Fontijne, Wang, Alexa and Dorst, *Competitive
-//! runtime performance for inverse kinematics algorithms using conformal geometric algebra*
-//! (Eurographics 2006), written with the [`cga!`](cga_core::cga) macro so that the source reads
-//! like the paper's listing and compiles to straight-line scalar code. It returns `glam`
-//! quaternions, and every input is either solved or answered with a typed [`IkError`] —
-//! never NaN.
-//!
-//! ```
-//! use glam::Vec3;
-//!
-//! let arm = ik::Arm::new(1.4, 1.3)?;                    // upper arm L1, forearm L2
-//! let target = Vec3::new(1.1, 1.1, 1.1);
-//! let pose = arm.solve(target, std::f32::consts::PI)?;  // wrist target, swivel angle
-//! let (elbow, wrist) = arm.forward(&pose);
-//! assert!(wrist.distance(target) < 1e-5);
-//! assert!((elbow.length() - 1.4).abs() < 1e-5);
-//! # Ok::<(), ik::IkError>(())
-//! ```
-//!
-//! # Conventions
-//!
-//! - The shoulder is at the origin. In the zero pose the arm lies along `+Z`: the elbow at
-//!   `L1·Z`, the wrist at `(L1 + L2)·Z`.
-//! - The elbow is a hinge about the upper arm's local `+X`: `elbow =
-//!   Quat::from_rotation_x(θ4)` with the bend `θ4 ∈ [0, π]` (0 = straight).
-//! - Forward kinematics: `elbow_pos = shoulder * (L1·Z)`,
-//!   `wrist_pos = elbow_pos + (shoulder * elbow) * (L2·Z)` ([`Arm::forward`]).
-//! - Swivel 0 puts the elbow on the side of `+Z` (`+Z` projected onto the plane of the elbow
-//!   circle); a positive swivel turns the elbow right-handed about the shoulder→wrist
-//!   direction. For targets on the Z axis, where `+Z` has no projection, the reference is `+Y`.
-//! - Quaternions are unit length with `w ≥ 0`.
-// Unsafe code is denied everywhere but in the batch's AVX lanes (`batch/avx.rs`), where the
-// criterion benchmark shows the need: 2.2× `solve`'s throughput on wide's SSE lanes, 5× on AVX.
+#![doc = include_str!("../docs/guide.md")]
+// Unsafe code is denied everywhere but where it is argued: the batch's AVX lanes
+// (`batch/avx/`, where the criterion benchmarks show the need) and `ArmPose`'s `Pod` impls
+// (`arm/mod.rs`: bytemuck's derive takes no generic struct).
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -41,14 +10,59 @@ mod batch;
 mod error;
 mod kernel;
 mod limits;
-mod precision;
+mod real;
 mod sin_cos;
-mod solver;
 mod two_bone;
 
+pub mod generic {
+    //! The solvers as generic types over the precision, [`Real`](crate::Real): one
+    //! implementation each, named at the crate root for `f32` and `f64` as glam names its
+    //! twins (`ik::Arm` is `Arm<f32>`, `ik::DArm` is `Arm<f64>`). Generic code over the
+    //! precision names them here.
+    //!
+    //! ```
+    //! fn wrist<T: ik::Real>(arm: &ik::generic::Arm<T>, pose: &ik::generic::ArmPose<T>) -> T::Vec3 {
+    //!     arm.forward(pose).1
+    //! }
+    //! let arm = ik::DArm::new(1.4, 1.3)?;
+    //! let target = glam::DVec3::new(1.1, 1.1, 1.1);
+    //! assert!(wrist(&arm, &arm.solve(target, 0.5)?).abs_diff_eq(target, 1e-12));
+    //! # Ok::<(), ik::IkError>(())
+    //! ```
+    pub use crate::arm::{Arm, ArmPose, ArmPose7};
+    pub use crate::limits::{Cone, JointLimits, LimitedPose};
+}
+
 pub use crate::kernel::EXPANSION;
-pub use batch::BatchError;
+#[allow(deprecated)]
+pub use arm::{dsolve, solve, solve_f64};
+pub use batch::{BatchError, BestLanes};
 pub use error::IkError;
-pub use limits::{Cone, DCone, DJointLimits, DLimitedPose, JointLimits, LimitedPose, SwivelRanges};
-pub use solver::{solve, solve_f64, Arm, ArmPose, ArmPose7, DArm, DArmPose, DArmPose7};
+pub use limits::SwivelRanges;
+pub use real::Real;
 pub use two_bone::{DTwoBoneCorrection, DTwoBoneIk, TwoBoneCorrection, TwoBoneIk};
+
+/// The `f32` arm solver (see [`generic::Arm`] for its methods).
+pub type Arm = generic::Arm<f32>;
+/// The `f64` arm solver (see [`generic::Arm`] for its methods).
+pub type DArm = generic::Arm<f64>;
+/// A solved `f32` arm's joint rotations, `glam::Quat`s (see [`generic::ArmPose`]).
+pub type ArmPose = generic::ArmPose<f32>;
+/// A solved `f64` arm's joint rotations, `glam::DQuat`s (see [`generic::ArmPose`]).
+pub type DArmPose = generic::ArmPose<f64>;
+/// A full 7-DOF `f32` pose from [`Arm::solve_hand`](generic::Arm::solve_hand) (see [`generic::ArmPose7`]).
+pub type ArmPose7 = generic::ArmPose7<f32>;
+/// A full 7-DOF `f64` pose (see [`generic::ArmPose7`]).
+pub type DArmPose7 = generic::ArmPose7<f64>;
+/// Joint limits of an `f32` arm (see [`generic::JointLimits`]).
+pub type JointLimits = generic::JointLimits<f32>;
+/// Joint limits of an `f64` arm (see [`generic::JointLimits`]).
+pub type DJointLimits = generic::JointLimits<f64>;
+/// A cone of `f32` shoulder directions (see [`generic::Cone`]).
+pub type Cone = generic::Cone<f32>;
+/// A cone of `f64` shoulder directions (see [`generic::Cone`]).
+pub type DCone = generic::Cone<f64>;
+/// An `f32` pose solved within joint limits (see [`generic::LimitedPose`]).
+pub type LimitedPose = generic::LimitedPose<f32>;
+/// An `f64` pose solved within joint limits (see [`generic::LimitedPose`]).
+pub type DLimitedPose = generic::LimitedPose<f64>;

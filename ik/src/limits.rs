@@ -5,43 +5,23 @@
 
 use core::f64::consts::PI;
 
-use glam::{DQuat, DVec3, Quat, Vec3};
+use glam::{DQuat, DVec3};
 
-/// The f64 form of an f32 or f64 value, for the limits' arithmetic (done in f64 for both arms).
-trait Widen {
-    type Wide;
-    fn widen(self) -> Self::Wide;
+use crate::arm::{Arm, ArmPose};
+use crate::real::Real;
+use crate::IkError;
+
+/// A vector of either precision in `f64`, for the limits' arithmetic (done in `f64` for both).
+fn widened<T: Real>(v: T::Vec3) -> DVec3 {
+    let [x, y, z]: [T; 3] = v.into();
+    DVec3::new(x.into(), y.into(), z.into())
 }
 
-impl Widen for Vec3 {
-    type Wide = DVec3;
-    fn widen(self) -> DVec3 {
-        self.as_dvec3()
-    }
+/// A quaternion of either precision in `f64`.
+fn widened_quat<T: Real>(q: T::Quat) -> DQuat {
+    let xyzw: [T; 4] = q.into();
+    DQuat::from_array(xyzw.map(Into::into))
 }
-
-impl Widen for DVec3 {
-    type Wide = DVec3;
-    fn widen(self) -> DVec3 {
-        self
-    }
-}
-
-impl Widen for Quat {
-    type Wide = DQuat;
-    fn widen(self) -> DQuat {
-        self.as_dquat()
-    }
-}
-
-impl Widen for DQuat {
-    type Wide = DQuat;
-    fn widen(self) -> DQuat {
-        self
-    }
-}
-
-use crate::{Arm, ArmPose, DArm, DArmPose, IkError};
 
 /// Disjoint closed intervals of swivel angles on (−π, π], sorted: the swivels a
 /// set of joint limits allows for one target.
@@ -156,150 +136,160 @@ fn cosine_condition(a: f64, b: f64, c: f64) -> SwivelRanges {
     SwivelRanges::arc(centre - half, 2.0 * half)
 }
 
-macro_rules! joint_limits {
-    ($Limits:ident, $Cone:ident, $Limited:ident, $Arm:ident, $Pose:ident, $t:ident, $Vec3:ident) => {
-        /// A cone the upper arm's direction must stay in, in the shoulder's frame (the frame
-        /// of the targets).
-        #[derive(Clone, Copy, Debug, PartialEq)]
-        pub struct $Cone {
-            /// The cone's axis (any non-zero length).
-            pub axis: $Vec3,
-            /// Its half opening angle, radians in [0, π].
-            pub half_angle: $t,
+/// A cone the upper arm's direction must stay in, in the shoulder's frame (the frame of the
+/// targets). `ik::Cone` is the `f32` one, `ik::DCone` the `f64` one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cone<T: Real> {
+    /// The cone's axis (any non-zero length).
+    pub axis: T::Vec3,
+    /// Its half opening angle, radians in [0, π].
+    pub half_angle: T,
+}
+
+/// Joint limits of the arm, as IKAN's `SRS` limb has them. `ik::JointLimits` is the `f32`
+/// one, `ik::DJointLimits` the `f64` one.
+///
+/// ```
+/// use glam::Vec3 as V;
+/// let arm = ik::Arm::new(1.4, 1.3)?;
+/// let limits = ik::JointLimits {
+///     elbow: (0.0, 2.5),
+///     shoulder_cone: Some(ik::Cone { axis: V::new(1.0, 0.0, 1.0), half_angle: 1.2 }),
+///     shoulder_twist: Some((-1.5, 1.5)),
+/// };
+/// let target = V::new(1.0, 0.8, 1.2);
+/// let ranges = arm.feasible_swivels(target, &limits)?;
+/// let limited = arm.solve_limited(target, 3.0, &limits)?;
+/// assert!(ranges.contains(limited.swivel as f64));
+/// # Ok::<(), ik::IkError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimits<T: Real> {
+    /// The elbow's bend range `(min, max)` within [0, π] (0: straight).
+    pub elbow: (T, T),
+    /// The cone the upper arm must stay in, if any.
+    pub shoulder_cone: Option<Cone<T>>,
+    /// The range `(min, max)` within [−π, π] of the shoulder's twist about the upper arm: the
+    /// twist of the swing–twist split of the shoulder rotation about the rest direction of the
+    /// upper arm (`+Z`), if limited.
+    pub shoulder_twist: Option<(T, T)>,
+}
+
+/// A pose solved within joint limits, and the swivel it was solved with. `ik::LimitedPose` is
+/// the `f32` one, `ik::DLimitedPose` the `f64` one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LimitedPose<T: Real> {
+    /// The pose.
+    pub pose: ArmPose<T>,
+    /// The swivel used: the one asked for where it is feasible, else the closest feasible one.
+    pub swivel: T,
+}
+
+impl<T: Real> JointLimits<T> {
+    fn validate(&self) -> Result<(), IkError> {
+        let (zero, pi) = (T::from_f64(0.0), T::from_f64(PI));
+        let within = |x: T, lo: T, hi: T| x.is_finite() && lo <= x && x <= hi;
+        let (lo, hi) = self.elbow;
+        let mut valid = within(lo, zero, pi) && within(hi, lo, pi);
+        if let Some(cone) = self.shoulder_cone {
+            let [x, y, z]: [T; 3] = cone.axis.into();
+            valid &= [x, y, z].iter().all(|c| c.is_finite()) && T::length(cone.axis) > zero;
+            valid &= within(cone.half_angle, zero, pi);
         }
-
-        /// Joint limits of the arm, as IKAN's `SRS` limb has them.
-        ///
-        /// ```
-        #[doc = concat!("use glam::", stringify!($Vec3), " as V;")]
-        #[doc = concat!("let arm = ik::", stringify!($Arm), "::new(1.4, 1.3)?;")]
-        #[doc = concat!("let limits = ik::", stringify!($Limits), " {")]
-        ///     elbow: (0.0, 2.5),
-        #[doc = concat!("    shoulder_cone: Some(ik::", stringify!($Cone), " { axis: V::new(1.0, 0.0, 1.0), half_angle: 1.2 }),")]
-        ///     shoulder_twist: Some((-1.5, 1.5)),
-        /// };
-        /// let target = V::new(1.0, 0.8, 1.2);
-        /// let ranges = arm.feasible_swivels(target, &limits)?;
-        /// let limited = arm.solve_limited(target, 3.0, &limits)?;
-        /// assert!(ranges.contains(limited.swivel as f64));
-        /// # Ok::<(), ik::IkError>(())
-        /// ```
-        #[derive(Clone, Copy, Debug, PartialEq)]
-        pub struct $Limits {
-            /// The elbow's bend range `(min, max)` within [0, π] (0: straight).
-            pub elbow: ($t, $t),
-            /// The cone the upper arm must stay in, if any.
-            pub shoulder_cone: Option<$Cone>,
-            /// The range `(min, max)` within [−π, π] of the shoulder's twist about the upper
-            /// arm: the twist of the swing–twist split of the shoulder rotation about the rest
-            /// direction of the upper arm (`+Z`), if limited.
-            pub shoulder_twist: Option<($t, $t)>,
+        if let Some((lo, hi)) = self.shoulder_twist {
+            valid &= within(lo, -pi, pi) && within(hi, lo, pi);
         }
-
-        /// A pose solved within joint limits, and the swivel it was solved with.
-        #[derive(Clone, Copy, Debug, PartialEq)]
-        pub struct $Limited {
-            /// The pose.
-            pub pose: $Pose,
-            /// The swivel used: the one asked for where it is feasible, else the closest
-            /// feasible one.
-            pub swivel: $t,
+        if valid {
+            Ok(())
+        } else {
+            Err(IkError::InvalidLimits)
         }
+    }
+}
 
-        impl $Limits {
-            fn validate(&self) -> Result<(), IkError> {
-                let pi = PI as $t;
-                let (lo, hi) = self.elbow;
-                let mut valid = lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo <= hi && hi <= pi;
-                if let Some(cone) = self.shoulder_cone {
-                    valid &= cone.axis.is_finite() && cone.axis.length() > 0.0;
-                    valid &= cone.half_angle.is_finite() && (0.0..=pi).contains(&cone.half_angle);
-                }
-                if let Some((lo, hi)) = self.shoulder_twist {
-                    valid &= lo.is_finite() && hi.is_finite() && -pi <= lo && lo <= hi && hi <= pi;
-                }
-                if valid {
-                    Ok(())
-                } else {
-                    Err(IkError::InvalidLimits)
-                }
-            }
+impl<T: Real> Arm<T> {
+    /// The target distance at which the elbow bends by `bend` (law of cosines).
+    fn distance_of_bend(&self, bend: T) -> T {
+        let (l1, l2) = (self.upper_arm(), self.forearm());
+        (l1 * l1 + l2 * l2 + T::from_f64(2.0) * l1 * l2 * bend.cos()).max(T::from_f64(0.0)).sqrt()
+    }
+
+    /// The swivels the limits allow for the target `pw`, as disjoint intervals on (−π, π]:
+    /// empty when the elbow's bend at `|pw|` is outside its range, else the intersection of the
+    /// cone's and the twist's arcs, each in closed form.
+    ///
+    /// Errors: those of [`Self::solve`] for the target, and [`IkError::InvalidLimits`].
+    pub fn feasible_swivels(&self, pw: T::Vec3, limits: &JointLimits<T>) -> Result<SwivelRanges, IkError> {
+        limits.validate()?;
+        // The configuration at swivel 0; every other is it turned about the target line.
+        let zero = self.solve(pw, T::from_f64(0.0))?;
+        let [elbow_x, _, _, elbow_w]: [T; 4] = zero.elbow.into();
+        let bend = T::from_f64(2.0) * elbow_x.atan2(elbow_w);
+        let slack = T::from_f64(1e-4);
+        if bend < limits.elbow.0 - slack || bend > limits.elbow.1 + slack {
+            return Ok(SwivelRanges::none());
         }
-
-        impl $Arm {
-            /// The target distance at which the elbow bends by `bend` (law of cosines).
-            fn distance_of_bend(&self, bend: $t) -> $t {
-                let (l1, l2) = (self.upper_arm(), self.forearm());
-                (l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * bend.cos()).max(0.0).sqrt()
-            }
-
-            /// The swivels the limits allow for the target `pw`, as disjoint intervals on
-            /// (−π, π]: empty when the elbow's bend at `|pw|` is outside its range, else the
-            /// intersection of the cone's and the twist's arcs, each in closed form.
-            ///
-            /// Errors: those of [`Self::solve`] for the target, and [`IkError::InvalidLimits`].
-            pub fn feasible_swivels(&self, pw: $Vec3, limits: &$Limits) -> Result<SwivelRanges, IkError> {
-                limits.validate()?;
-                // The configuration at swivel 0; every other is it turned about the target line.
-                let zero = self.solve(pw, 0.0)?;
-                let bend = 2.0 * zero.elbow.x.atan2(zero.elbow.w);
-                let slack = 1e-4 as $t;
-                if bend < limits.elbow.0 - slack || bend > limits.elbow.1 + slack {
-                    return Ok(SwivelRanges::none());
-                }
-                let n = pw.normalize().widen();
-                let (elbow, _) = self.forward(&zero);
-                let elbow = elbow.widen();
-                let centre = n * elbow.dot(n);
-                let u = elbow - centre;
-                let v = n.cross(u);
-                let mut ranges = SwivelRanges::all();
-                if let Some(cone) = limits.shoulder_cone {
-                    // elbow(ψ)·a ≥ L1 cos h, elbow(ψ) = centre + cos ψ u + sin ψ v.
-                    let a = cone.axis.widen().normalize();
-                    let c = self.upper_arm() as f64 * (cone.half_angle as f64).cos() - centre.dot(a);
-                    ranges = ranges.intersect(&cosine_condition(u.dot(a), v.dot(a), c));
-                }
-                if let Some((lo, hi)) = limits.shoulder_twist {
-                    // shoulder(ψ) = (cos ψ/2 + sin ψ/2 n) q₀: its w and z are linear in the half
-                    // angle's cosine and sine, and the twist is 2·atan(z / w).
-                    let q0 = zero.shoulder.widen();
-                    let nq = DQuat::from_xyzw(n.x, n.y, n.z, 0.0) * q0;
-                    ranges = ranges.intersect(&twist_range((q0.w, q0.z), (nq.w, nq.z), lo as f64, hi as f64));
-                }
-                Ok(ranges)
-            }
-
-            /// Solves within the limits: with `swivel` where it is feasible, else with the
-            /// closest feasible swivel. Errors: those of [`Self::solve`];
-            /// [`IkError::OutsideLimits`] when no swivel is feasible — the elbow's bend at this
-            /// distance is outside its range (see [`Self::solve_limited_clamped`]) or the
-            /// shoulder limits exclude every swivel; [`IkError::InvalidLimits`].
-            pub fn solve_limited(&self, pw: $Vec3, swivel: $t, limits: &$Limits) -> Result<$Limited, IkError> {
-                if !swivel.is_finite() {
-                    return Err(IkError::NonFinite);
-                }
-                let ranges = self.feasible_swivels(pw, limits)?;
-                let swivel = ranges.closest(swivel as f64).ok_or(IkError::OutsideLimits)? as $t;
-                Ok($Limited { pose: self.solve(pw, swivel)?, swivel })
-            }
-
-            /// Like [`Self::solve_limited`], but a target whose distance needs an elbow bend
-            /// outside its range (or is out of reach) is moved along its ray to the nearest
-            /// distance the elbow allows.
-            pub fn solve_limited_clamped(&self, pw: $Vec3, swivel: $t, limits: &$Limits) -> Result<$Limited, IkError> {
-                limits.validate()?;
-                if !pw.is_finite() || !swivel.is_finite() {
-                    return Err(IkError::NonFinite);
-                }
-                let (near, far) = (self.distance_of_bend(limits.elbow.1), self.distance_of_bend(limits.elbow.0));
-                let (min, max) = self.reach();
-                let distance = pw.length().clamp(near.max(min), far.min(max));
-                let direction = pw.try_normalize().unwrap_or($Vec3::Z);
-                self.solve_limited(direction * distance, swivel, limits)
-            }
+        let n = widened::<T>(pw).normalize();
+        let (elbow, _) = self.forward(&zero);
+        let elbow = widened::<T>(elbow);
+        let centre = n * elbow.dot(n);
+        let u = elbow - centre;
+        let v = n.cross(u);
+        let mut ranges = SwivelRanges::all();
+        if let Some(cone) = limits.shoulder_cone {
+            // elbow(ψ)·a ≥ L1 cos h, elbow(ψ) = centre + cos ψ u + sin ψ v.
+            let a = widened::<T>(cone.axis).normalize();
+            let c = self.upper_arm().into() * cone.half_angle.into().cos() - centre.dot(a);
+            ranges = ranges.intersect(&cosine_condition(u.dot(a), v.dot(a), c));
         }
-    };
+        if let Some((lo, hi)) = limits.shoulder_twist {
+            // shoulder(ψ) = (cos ψ/2 + sin ψ/2 n) q₀: its w and z are linear in the half
+            // angle's cosine and sine, and the twist is 2·atan(z / w).
+            let q0 = widened_quat::<T>(zero.shoulder);
+            let nq = DQuat::from_xyzw(n.x, n.y, n.z, 0.0) * q0;
+            ranges = ranges.intersect(&twist_range((q0.w, q0.z), (nq.w, nq.z), lo.into(), hi.into()));
+        }
+        Ok(ranges)
+    }
+
+    /// Solves within the limits: with `swivel` where it is feasible, else with the closest
+    /// feasible swivel. Errors: those of [`Self::solve`]; [`IkError::OutsideLimits`] when no
+    /// swivel is feasible — the elbow's bend at this distance is outside its range (see
+    /// [`Self::solve_limited_clamped`]) or the shoulder limits exclude every swivel;
+    /// [`IkError::InvalidLimits`].
+    pub fn solve_limited(&self, pw: T::Vec3, swivel: T, limits: &JointLimits<T>) -> Result<LimitedPose<T>, IkError> {
+        if !swivel.is_finite() {
+            return Err(IkError::NonFinite);
+        }
+        let ranges = self.feasible_swivels(pw, limits)?;
+        let swivel = T::from_f64(ranges.closest(swivel.into()).ok_or(IkError::OutsideLimits)?);
+        Ok(LimitedPose { pose: self.solve(pw, swivel)?, swivel })
+    }
+
+    /// Like [`Self::solve_limited`], but a target whose distance needs an elbow bend outside
+    /// its range (or is out of reach) is moved along its ray to the nearest distance the elbow
+    /// allows.
+    pub fn solve_limited_clamped(
+        &self,
+        pw: T::Vec3,
+        swivel: T,
+        limits: &JointLimits<T>,
+    ) -> Result<LimitedPose<T>, IkError> {
+        limits.validate()?;
+        let [x, y, z]: [T; 3] = pw.into();
+        if ![x, y, z].iter().all(|c| c.is_finite()) || !swivel.is_finite() {
+            return Err(IkError::NonFinite);
+        }
+        let (near, far) = (self.distance_of_bend(limits.elbow.1), self.distance_of_bend(limits.elbow.0));
+        let (min, max) = self.reach();
+        // The two ends can cross by rounding (a range ending at π: the distance of that bend
+        // rounds below |L1 − L2|); the nearer one wins, and `clamp` would panic.
+        let (nearest, farthest) = (near.max(min), far.min(max));
+        let distance = T::length(pw).min(farthest).max(nearest);
+        let (zero, one) = (T::from_f64(0.0), T::from_f64(1.0));
+        let direction = T::try_normalize(pw).unwrap_or([zero, zero, one].into());
+        self.solve_limited(direction * distance, swivel, limits)
+    }
 }
 
 /// The swivels whose shoulder twist `2·atan(z / w)` lies in `[lo, hi]`, where the shoulder's
@@ -352,6 +342,3 @@ fn twist_range(a: (f64, f64), b: (f64, f64), lo: f64, hi: f64) -> SwivelRanges {
         }
     }
 }
-
-joint_limits!(JointLimits, Cone, LimitedPose, Arm, ArmPose, f32, Vec3);
-joint_limits!(DJointLimits, DCone, DLimitedPose, DArm, DArmPose, f64, DVec3);

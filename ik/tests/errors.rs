@@ -15,7 +15,7 @@ fn invalid_lengths() {
         assert_eq!(DArm::new(bad as f64, 1.0), Err(IkError::InvalidLength));
         assert_eq!(DArm::new(1.0, bad as f64), Err(IkError::InvalidLength));
         assert_eq!(ik::solve(Vec3::X, 0.0, bad, 1.0), Err(IkError::InvalidLength));
-        assert_eq!(ik::solve_f64(DVec3::X, 0.0, 1.0, bad as f64), Err(IkError::InvalidLength));
+        assert_eq!(ik::dsolve(DVec3::X, 0.0, 1.0, bad as f64), Err(IkError::InvalidLength));
     }
     // Finite lengths whose sum overflows cannot be solved in units of the arm.
     assert_eq!(Arm::new(f32::MAX, f32::MAX), Err(IkError::InvalidLength));
@@ -64,7 +64,7 @@ fn unreachable_targets() {
     assert!(matches!(arm.solve(DVec3::new(0.05, 0.0, 0.0), 0.0), Err(IkError::Unreachable { .. })));
     assert!(matches!(arm.solve(DVec3::ZERO, 0.0), Err(IkError::Unreachable { .. })));
     assert!(matches!(arm.solve_hand(DVec3::splat(9.0), DQuat::IDENTITY, 0.0), Err(IkError::Unreachable { .. })));
-    assert!(matches!(ik::solve_f64(DVec3::X * 2.71, 0.0, 1.4, 1.3), Err(IkError::Unreachable { .. })));
+    assert!(matches!(ik::dsolve(DVec3::X * 2.71, 0.0, 1.4, 1.3), Err(IkError::Unreachable { .. })));
     // Just past the tolerance is still an error.
     let beyond = 2.7 * (1.0 + 4.0 * DArm::TOLERANCE);
     assert!(matches!(arm.solve(DVec3::X * beyond, 0.0), Err(IkError::Unreachable { .. })));

@@ -128,7 +128,7 @@ fn the_one_call_api_matches_the_arm() {
     let pw = Vec3::new(1.1, 1.1, 1.1);
     let arm = Arm::new(1.4, 1.3).unwrap();
     assert_eq!(ik::solve(pw, 0.5, 1.4, 1.3), arm.solve(pw, 0.5));
-    assert_eq!(ik::solve_f64(pw.as_dvec3(), 0.5, 1.4, 1.3), DArm::new(1.4, 1.3).unwrap().solve(pw.as_dvec3(), 0.5));
+    assert_eq!(ik::dsolve(pw.as_dvec3(), 0.5, 1.4, 1.3), DArm::new(1.4, 1.3).unwrap().solve(pw.as_dvec3(), 0.5));
 }
 
 #[test]

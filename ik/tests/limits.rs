@@ -164,3 +164,30 @@ fn the_f64_twin_agrees_with_sampling() {
         assert!(near_boundary || inside == ranges.contains(swivel), "swivel {swivel}: {ranges:?}");
     }
 }
+
+/// An elbow range that ends at a full fold: the distance of a bend of π rounds below
+/// `|L1 − L2|`, so the two ends of the allowed distances cross; the clamped solve takes the
+/// nearer one and folds the arm, instead of panicking.
+#[test]
+fn a_range_ending_at_a_full_fold_is_clamped_to_the_fold() {
+    let arm = Arm::new(1.4, 1.3).unwrap();
+    let limits = JointLimits { elbow: (PI, PI), shoulder_cone: None, shoulder_twist: None };
+    let limited = arm.solve_limited_clamped(Vec3::new(0.5, 0.5, 1.0), 0.3, &limits).unwrap();
+    let (_, wrist) = arm.forward(&limited.pose);
+    assert!((wrist.length() - 0.1).abs() < 1e-4, "{wrist}");
+    let job = ik::TwoBoneIk {
+        start: glam::Mat4::IDENTITY,
+        mid: glam::Mat4::from_translation(Vec3::X),
+        end: glam::Mat4::from_translation(2.3 * Vec3::X),
+        target: Vec3::new(0.5, 0.5, 0.0),
+        pole: Vec3::Y,
+        mid_axis: Vec3::Z,
+        twist: 0.0,
+        soften: 1.0,
+        weight: 1.0,
+    };
+    // No panic on the chain either. (At the fold itself the f32 bend is π only to about √ε,
+    // more than the limits' slack, so the job may be outside the limits: a typed error.)
+    let result = job.solve_limited(&limits, glam::Quat::IDENTITY);
+    assert!(matches!(result, Ok(_) | Err(IkError::OutsideLimits)), "{result:?}");
+}

@@ -290,7 +290,17 @@ fn invalid_jobs_are_typed_errors() {
     assert_eq!(TwoBoneIk { mid_axis: Vec3::ZERO, ..job }.solve(), Err(IkError::InvalidAxis));
     assert_eq!(TwoBoneIk { target: Vec3::NAN, ..job }.solve(), Err(IkError::NonFinite));
     assert_eq!(TwoBoneIk { twist: f32::INFINITY, ..job }.solve(), Err(IkError::NonFinite));
-    assert_eq!(TwoBoneIk { weight: f32::NAN, ..job }.solve(), Err(IkError::NonFinite));
+    for weight in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        let bad = TwoBoneIk { weight, ..job };
+        assert_eq!(bad.solve(), Err(IkError::NonFinite), "weight {weight}");
+        assert_eq!(bad.as_f64().solve(), Err(IkError::NonFinite), "weight {weight}");
+        let mut out = [TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; 20];
+        let mut jobs = [job; 20];
+        jobs[7] = bad;
+        let error = TwoBoneIk::solve_many(&jobs, &mut out).unwrap_err();
+        assert_eq!((error.index, error.error), (7, IkError::NonFinite), "weight {weight}");
+        assert!(out.iter().all(|c| c.start.is_nan()), "nothing written");
+    }
     assert_eq!(TwoBoneIk { mid: job.start, ..job }.solve(), Err(IkError::DegenerateBone));
     assert_eq!(TwoBoneIk { end: job.mid, ..job }.solve(), Err(IkError::DegenerateBone));
     assert_eq!(TwoBoneIk { start: Mat4::ZERO, ..job }.solve(), Err(IkError::DegenerateBone));

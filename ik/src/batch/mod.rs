@@ -10,20 +10,19 @@ use core::fmt;
 use cga_core::Scalar;
 use glam::{DVec3, Vec3};
 
-use crate::arm::UnitArm;
+use crate::arm::{Arm, ArmPose, UnitArm};
 use crate::kernel::solve_arm;
-use crate::precision::Precision;
-use crate::{Arm, ArmPose, DArm, DArmPose, IkError};
+use crate::real::Real;
+use crate::IkError;
 
 #[cfg(target_arch = "x86_64")]
-mod avx;
+pub(crate) mod avx;
 #[cfg(feature = "rayon")]
 mod parallel;
 mod portable;
-pub(crate) mod two_bone;
 
 /// The most lanes any [`Lanes`] type has (the padded last chunk's buffer size).
-const MAX_LANES: usize = 16;
+pub(crate) const MAX_LANES: usize = 16;
 
 /// The first target of a batch that could not be solved, and why.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -42,11 +41,10 @@ impl fmt::Display for BatchError {
 
 impl std::error::Error for BatchError {}
 
-/// What the batch needs of an arm, the same for [`Arm`] and [`DArm`] (implemented beside
-/// them, in `solver.rs`).
+/// What the batch needs of an arm (implemented beside [`Arm`], for both precisions).
 pub(crate) trait BatchArm {
     /// `f32` or `f64`.
-    type Scalar: Precision;
+    type Scalar: Real;
     /// `Vec3` or `DVec3`.
     type Vec3: Copy;
     /// `ArmPose` or `DArmPose`.
@@ -73,14 +71,61 @@ fn assert_lengths(targets: usize, swivels: usize, poses: usize) {
     );
 }
 
-impl Arm {
+/// The best SIMD lanes of each precision: AVX registers where the CPU has AVX2 (chosen at
+/// run time), `wide`'s lanes elsewhere. Implemented for `f32` and `f64`, the two [`Real`]s.
+pub trait BestLanes: Real {
+    /// [`Arm::solve_many`] on them.
+    #[doc(hidden)]
+    fn solve_on_lanes(
+        arm: &Arm<Self>,
+        targets: &[Self::Vec3],
+        swivels: &[Self],
+        poses: &mut [ArmPose<Self>],
+        checks: Checks,
+    ) -> Result<(), BatchError>;
+}
+
+impl BestLanes for f32 {
+    fn solve_on_lanes(
+        arm: &Arm<f32>,
+        targets: &[Vec3],
+        swivels: &[f32],
+        poses: &mut [ArmPose<f32>],
+        checks: Checks,
+    ) -> Result<(), BatchError> {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(result) = avx::solve_batch_f32(arm, targets, swivels, poses, checks) {
+            return result;
+        }
+        solve_batch::<wide::f32x8>(arm, targets, swivels, poses, checks)
+    }
+}
+
+impl BestLanes for f64 {
+    fn solve_on_lanes(
+        arm: &Arm<f64>,
+        targets: &[DVec3],
+        swivels: &[f64],
+        poses: &mut [ArmPose<f64>],
+        checks: Checks,
+    ) -> Result<(), BatchError> {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(result) = avx::solve_batch_f64(arm, targets, swivels, poses, checks) {
+            return result;
+        }
+        solve_batch::<wide::f64x4>(arm, targets, swivels, poses, checks)
+    }
+}
+
+impl<T: BestLanes> Arm<T> {
     /// Solves `targets[i]` with `swivels[i]` into `poses[i]`, several at a time in SIMD lanes:
     /// the same `cga!` expansion as [`Arm::solve`], instantiated for a SIMD lane type, so every
     /// pose equals `solve`'s (bit for bit in builds without FMA: the lanes' sine and cosine
     /// are `solve`'s polynomials).
     ///
-    /// Sixteen lanes in AVX registers where the CPU has AVX2 (detected at run time, so a
-    /// default build gets them), otherwise eight lanes of `wide::f32x8`.
+    /// Sixteen `f32` or eight `f64` lanes in two AVX registers where the CPU has AVX2
+    /// (detected at run time, so a default build gets them), otherwise `wide::f32x8` or
+    /// `wide::f64x4`.
     ///
     /// All targets are checked first; on the first one `solve` would reject, nothing is
     /// written and its index comes back in the error.
@@ -95,79 +140,19 @@ impl Arm {
     /// let targets = [Vec3::new(1.1, 1.1, 1.1), Vec3::new(0.0, 0.5, 2.0), Vec3::X];
     /// let mut poses = [ik::ArmPose { shoulder: glam::Quat::IDENTITY, elbow: glam::Quat::IDENTITY }; 3];
     /// arm.solve_many(&targets, &[0.0, 1.0, -1.0], &mut poses).unwrap();
-    /// let (_, wrist) = arm.forward(&poses[1]);
-    /// assert!(wrist.distance(targets[1]) < 1e-5);
+    /// assert_eq!(poses[1], arm.solve(targets[1], 1.0)?);
     /// let error = arm.solve_many(&[Vec3::X, Vec3::splat(9.0)], &[0.0, 0.0], &mut poses[..2]).unwrap_err();
     /// assert_eq!(error.index, 1);
     /// # Ok::<(), ik::IkError>(())
     /// ```
-    pub fn solve_many(&self, targets: &[Vec3], swivels: &[f32], poses: &mut [ArmPose]) -> Result<(), BatchError> {
+    pub fn solve_many(&self, targets: &[T::Vec3], swivels: &[T], poses: &mut [ArmPose<T>]) -> Result<(), BatchError> {
         assert_lengths(targets.len(), swivels.len(), poses.len());
-        self.solve_on_lanes(targets, swivels, poses, Checks::Needed)
-    }
-
-    /// The batch on the best lanes this CPU has.
-    fn solve_on_lanes(
-        &self,
-        targets: &[Vec3],
-        swivels: &[f32],
-        poses: &mut [ArmPose],
-        checks: Checks,
-    ) -> Result<(), BatchError> {
-        #[cfg(target_arch = "x86_64")]
-        if let Some(result) = avx::solve_batch_f32(self, targets, swivels, poses, checks) {
-            return result;
-        }
-        solve_batch::<wide::f32x8>(self, targets, swivels, poses, checks)
-    }
-}
-
-impl DArm {
-    /// Solves `targets[i]` with `swivels[i]` into `poses[i]` on SIMD lanes, as
-    /// [`Arm::solve_many`] does in f32: the same `cga!` expansion as [`DArm::solve`], the same
-    /// poses (bit for bit in builds without FMA), the same checks first.
-    ///
-    /// Eight lanes in two AVX registers where the CPU has AVX2 (detected at run time),
-    /// otherwise four lanes of `wide::f64x4`.
-    ///
-    /// # Panics
-    ///
-    /// If the three slices differ in length.
-    ///
-    /// ```
-    /// use glam::DVec3;
-    /// let arm = ik::DArm::new(1.4, 1.3)?;
-    /// let targets = [DVec3::new(1.1, 1.1, 1.1), DVec3::new(0.0, 0.5, 2.0), DVec3::X];
-    /// let mut poses = [ik::DArmPose { shoulder: glam::DQuat::IDENTITY, elbow: glam::DQuat::IDENTITY }; 3];
-    /// arm.solve_many(&targets, &[0.0, 1.0, -1.0], &mut poses).unwrap();
-    /// assert_eq!(poses[1], arm.solve(targets[1], 1.0)?);
-    /// let error = arm.solve_many(&[DVec3::X, DVec3::splat(9.0)], &[0.0, 0.0], &mut poses[..2]).unwrap_err();
-    /// assert_eq!(error.index, 1);
-    /// # Ok::<(), ik::IkError>(())
-    /// ```
-    pub fn solve_many(&self, targets: &[DVec3], swivels: &[f64], poses: &mut [DArmPose]) -> Result<(), BatchError> {
-        assert_lengths(targets.len(), swivels.len(), poses.len());
-        self.solve_on_lanes(targets, swivels, poses, Checks::Needed)
-    }
-
-    /// The batch on the best lanes this CPU has.
-    fn solve_on_lanes(
-        &self,
-        targets: &[DVec3],
-        swivels: &[f64],
-        poses: &mut [DArmPose],
-        checks: Checks,
-    ) -> Result<(), BatchError> {
-        #[cfg(target_arch = "x86_64")]
-        if let Some(result) = avx::solve_batch_f64(self, targets, swivels, poses, checks) {
-            return result;
-        }
-        solve_batch::<wide::f64x4>(self, targets, swivels, poses, checks)
+        T::solve_on_lanes(self, targets, swivels, poses, Checks::Needed)
     }
 }
 
 /// The scalar type of a lane type's arm.
-type ScalarOf<L> = <<L as Lanes>::Arm as BatchArm>::Scalar;
+pub(crate) type ScalarOf<L> = <<L as Lanes>::Arm as BatchArm>::Scalar;
 /// Its vector type.
 type Vec3Of<L> = <<L as Lanes>::Arm as BatchArm>::Vec3;
 /// Its pose type.
@@ -175,7 +160,7 @@ type PoseOf<L> = <<L as Lanes>::Arm as BatchArm>::Pose;
 
 /// Whether a batch's targets still need `solve`'s checks.
 #[derive(Clone, Copy, PartialEq)]
-enum Checks {
+pub enum Checks {
     /// Check every target first.
     Needed,
     /// The caller has checked them all (the parallel batch, before it splits the work).
@@ -239,7 +224,7 @@ fn first_error<A: BatchArm>(
 
 /// A SIMD lane type the batch runs the kernel on: the `cga!` block's arithmetic
 /// ([`Scalar`]), and what the chunk loop needs around it.
-trait Lanes: Scalar {
+pub(crate) trait Lanes: Scalar {
     /// The arm (and so the precision) the lanes solve for.
     type Arm: BatchArm;
     /// Targets per chunk (at most [`MAX_LANES`]).
@@ -257,30 +242,13 @@ trait Lanes: Scalar {
     /// The lanes into `COUNT` numbers.
     fn store(self, values: &mut [ScalarOf<Self>]);
     /// The sine and cosine of every lane (lanes of magnitude at most
-    /// [`Precision::SIN_COS_LIMIT`]).
+    /// [`Real::SIN_COS_LIMIT`]).
     fn sin_cos(self) -> (Self, Self);
     /// Each lane with its sign bit flipped where `sign`'s lane is negative (`-0` included).
     fn flip_sign_by(self, sign: Self) -> Self;
     /// Lane i of the shoulder's and the elbow's `(x, y, z, w)` columns into `poses[i]`
     /// (`COUNT` poses).
     fn scatter(shoulder: [Self; 4], elbow: [Self; 4], poses: &mut [PoseOf<Self>]);
-    /// The columns of `COUNT` two-bone jobs' numbers ([`two_bone::BatchJob::quads`]), job i
-    /// in lane i.
-    #[inline(always)]
-    fn gather_jobs<J: two_bone::BatchJob<Scalar = ScalarOf<Self>>>(jobs: &[J]) -> two_bone::Columns<Self> {
-        two_bone::gather_jobs_through_memory::<Self, J>(jobs)
-    }
-    /// Lane i of the start and mid corrections' `(x, y, z, w)` columns and of `reached` (1 or
-    /// 0) into `corrections[i]` (at most `COUNT`).
-    #[inline(always)]
-    fn scatter_corrections<J: two_bone::BatchJob<Scalar = ScalarOf<Self>>>(
-        start: [Self; 4],
-        mid: [Self; 4],
-        reached: Self,
-        corrections: &mut [J::Correction],
-    ) {
-        two_bone::scatter_corrections_through_memory::<Self, J>(start, mid, reached, corrections)
-    }
 }
 
 /// Every target, `L::COUNT` at a time; the last chunk is padded with a reachable target.
@@ -361,6 +329,7 @@ fn solve_each<A: BatchArm>(arm: &A, targets: &[A::Vec3], swivels: &[A::Scalar], 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{Arm, ArmPose, DArm, DArmPose};
     use glam::Quat;
     use proptest::prelude::*;
 

@@ -5,9 +5,9 @@ use core::arch::x86_64::*;
 use glam::Vec3;
 
 use super::avx_lanes;
-use crate::batch::two_bone::{BatchJob, Columns, QUADS};
 use crate::batch::Lanes;
 use crate::sin_cos::{F32_COSINE, F32_REDUCTION, F32_SINE};
+use crate::two_bone::lanes::{BatchJob, Columns, TwoBoneLanes, QUADS};
 use crate::{Arm, ArmPose};
 
 avx_lanes!(
@@ -18,24 +18,7 @@ avx_lanes!(
     max: _mm256_max_ps, min: _mm256_min_ps, mask: _mm256_movemask_ps, zero: _mm256_setzero_ps
 );
 
-impl Lanes for F32x16 {
-    type Arm = Arm;
-    const COUNT: usize = 16;
-
-    #[inline(always)]
-    fn gather(targets: &[Vec3], swivels: &[f32]) -> [Self; 4] {
-        let flat: &[f32; 48] = bytemuck::cast_slice(targets).try_into().expect("a chunk of 16");
-        let (low, high) = flat.split_at(24);
-        let (low, high) = (deinterleave(low.try_into().unwrap()), deinterleave(high.try_into().unwrap()));
-        let swivels: &[f32; 16] = swivels.try_into().expect("a chunk of 16");
-        [
-            F32x16([low[0], high[0]]),
-            F32x16([low[1], high[1]]),
-            F32x16([low[2], high[2]]),
-            F32x16(bytemuck::cast(*swivels)),
-        ]
-    }
-
+impl TwoBoneLanes for F32x16 {
     /// Each job's groups of four numbers are whole registers: transposed eight jobs at a time,
     /// not stored lane by lane.
     #[inline(always)]
@@ -73,7 +56,7 @@ impl Lanes for F32x16 {
     ) {
         if corrections.len() < 16 {
             // The padded last chunk.
-            return crate::batch::two_bone::scatter_corrections_through_memory::<Self, J>(
+            return crate::two_bone::lanes::scatter_corrections_through_memory::<Self, J>(
                 start,
                 mid,
                 reached,
@@ -97,6 +80,25 @@ impl Lanes for F32x16 {
                 *out = J::correction(start, mid, reached[half] & (1 << k) != 0);
             }
         }
+    }
+}
+
+impl Lanes for F32x16 {
+    type Arm = Arm;
+    const COUNT: usize = 16;
+
+    #[inline(always)]
+    fn gather(targets: &[Vec3], swivels: &[f32]) -> [Self; 4] {
+        let flat: &[f32; 48] = bytemuck::cast_slice(targets).try_into().expect("a chunk of 16");
+        let (low, high) = flat.split_at(24);
+        let (low, high) = (deinterleave(low.try_into().unwrap()), deinterleave(high.try_into().unwrap()));
+        let swivels: &[f32; 16] = swivels.try_into().expect("a chunk of 16");
+        [
+            F32x16([low[0], high[0]]),
+            F32x16([low[1], high[1]]),
+            F32x16([low[2], high[2]]),
+            F32x16(bytemuck::cast(*swivels)),
+        ]
     }
 
     #[inline(always)]

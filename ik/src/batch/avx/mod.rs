@@ -22,8 +22,8 @@
 
 use glam::{DVec3, Vec3};
 
-use super::two_bone::BatchJob;
 use super::{BatchArm, BatchError, Checks, Lanes, PoseOf, ScalarOf, Vec3Of};
+use crate::two_bone::lanes::{solve_jobs, BatchJob, TwoBoneLanes};
 use crate::{Arm, ArmPose, DArm, DArmPose};
 
 mod f32_lanes;
@@ -104,7 +104,7 @@ fn solve_batch_best<L: Lanes>(
 }
 
 /// The f32 two-bone jobs on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
-pub(in crate::batch) fn solve_jobs_f32<J: BatchJob<Scalar = f32>>(
+pub(crate) fn solve_jobs_f32<J: BatchJob<Scalar = f32>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Option<Result<(), BatchError>> {
@@ -112,7 +112,7 @@ pub(in crate::batch) fn solve_jobs_f32<J: BatchJob<Scalar = f32>>(
 }
 
 /// The f64 two-bone jobs on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
-pub(in crate::batch) fn solve_jobs_f64<J: BatchJob<Scalar = f64>>(
+pub(crate) fn solve_jobs_f64<J: BatchJob<Scalar = f64>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Option<Result<(), BatchError>> {
@@ -121,7 +121,7 @@ pub(in crate::batch) fn solve_jobs_f64<J: BatchJob<Scalar = f64>>(
 
 /// The two-bone jobs on lanes `L` by the best compilation this CPU runs (see [`Level`]), or
 /// `None` without AVX2.
-fn solve_jobs_best<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+fn solve_jobs_best<L: TwoBoneLanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Option<Result<(), BatchError>> {
@@ -139,11 +139,11 @@ fn solve_jobs_best<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
 ///
 /// The CPU must have AVX2.
 #[target_feature(enable = "avx2")]
-unsafe fn solve_jobs_avx2<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+unsafe fn solve_jobs_avx2<L: TwoBoneLanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Result<(), BatchError> {
-    super::two_bone::solve_jobs::<L, J>(jobs, corrections)
+    solve_jobs::<L, J>(jobs, corrections)
 }
 
 /// [`solve_jobs_avx2`] compiled with AVX-512VL as well (see [`Level`]).
@@ -152,11 +152,11 @@ unsafe fn solve_jobs_avx2<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
 ///
 /// The CPU must have AVX2, AVX-512F and AVX-512VL.
 #[target_feature(enable = "avx2,avx512f,avx512vl")]
-unsafe fn solve_jobs_avx512vl<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+unsafe fn solve_jobs_avx512vl<L: TwoBoneLanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Result<(), BatchError> {
-    super::two_bone::solve_jobs::<L, J>(jobs, corrections)
+    solve_jobs::<L, J>(jobs, corrections)
 }
 
 /// The batch's checks compiled with AVX2 enabled.
@@ -359,7 +359,7 @@ pub(crate) use avx_lanes;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::batch::two_bone::tests::{common_jobs, common_jobs_f64};
+    use crate::two_bone::lanes::tests::{common_jobs, common_jobs_f64};
     use crate::{DTwoBoneCorrection, TwoBoneCorrection};
     use glam::{DVec3, Vec3};
 
@@ -427,7 +427,7 @@ mod tests {
     }
 
     /// Both compilations of the two-bone jobs on lanes `L` give the same corrections.
-    fn job_compilations_agree<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(jobs: &[J], unset: J::Correction)
+    fn job_compilations_agree<L: TwoBoneLanes, J: BatchJob<Scalar = ScalarOf<L>>>(jobs: &[J], unset: J::Correction)
     where
         J::Correction: PartialEq + core::fmt::Debug,
     {

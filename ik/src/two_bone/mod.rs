@@ -6,9 +6,30 @@
 
 use glam::{DMat4, DQuat, DVec3, DVec4, Mat4, Quat, Vec3, Vec3A, Vec4};
 
-use crate::batch::two_bone::{half_angle, mid_half_turn, QUICK_AXIS_SQUARED, QUICK_RATIO_FACTOR, QUICK_SIZE};
+pub(crate) mod lanes;
+
+use self::lanes::{half_angle, mid_half_turn, BatchJob, QUICK_AXIS_SQUARED, QUICK_RATIO_FACTOR, QUICK_SIZE};
 use crate::batch::BatchError;
 use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
+
+/// The f32 jobs on the best lanes this CPU has: AVX registers where the CPU has AVX2 (chosen
+/// at run time), `wide`'s elsewhere.
+fn solve_many_f32<J: BatchJob<Scalar = f32>>(jobs: &[J], corrections: &mut [J::Correction]) -> Result<(), BatchError> {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(result) = crate::batch::avx::solve_jobs_f32(jobs, corrections) {
+        return result;
+    }
+    lanes::solve_jobs::<wide::f32x8, J>(jobs, corrections)
+}
+
+/// The f64 jobs on the best lanes this CPU has.
+fn solve_many_f64<J: BatchJob<Scalar = f64>>(jobs: &[J], corrections: &mut [J::Correction]) -> Result<(), BatchError> {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(result) = crate::batch::avx::solve_jobs_f64(jobs, corrections) {
+        return result;
+    }
+    lanes::solve_jobs::<wide::f64x4, J>(jobs, corrections)
+}
 
 macro_rules! two_bone {
     (
@@ -102,7 +123,7 @@ macro_rules! two_bone {
         impl $Job {
             /// Solves the job.
             ///
-            /// Errors: a non-finite input ([`IkError::NonFinite`]), a `mid_axis` that is not
+            /// Errors: a non-finite input, the weight included ([`IkError::NonFinite`]), a `mid_axis` that is not
             /// unit to 1e-3 ([`IkError::InvalidAxis`]), a bone of zero length or a joint matrix
             /// whose rotation cannot be read ([`IkError::DegenerateBone`]). Otherwise it is never
             /// NaN: a pole along start→target falls back to the chain's current plane, a target at
@@ -387,7 +408,7 @@ macro_rules! two_bone {
 
                 // `x · 0` is ±0 for a finite x and NaN otherwise; a sum of ±0s is ±0. Summed
                 // first, four numbers at a time: a sum that overflows says "not sure".
-                let quads = crate::batch::two_bone::BatchJob::quads(self);
+                let quads = BatchJob::quads(self);
                 let quad = |k: usize| $V4::from_array(quads[k]);
                 let sum = quad(0) + quad(1) + quad(2) + quad(3) + (quad(4) + quad(5) + quad(6) + quad(7))
                     + (quad(8) + quad(9) + quad(10) + quad(11)) + (quad(12) + quad(13) + quad(14));
@@ -426,8 +447,8 @@ macro_rules! two_bone {
                 let zero = |m: $Mat4| m * 0.0;
                 let matrices = zero(self.start) + zero(self.mid) + zero(self.end);
                 let vectors = self.target * 0.0 + self.pole * 0.0 + self.mid_axis * 0.0;
-                let scalars = self.twist * 0.0 + self.soften * 0.0;
-                let finite = matrices == $Mat4::ZERO && vectors == $Vec3::ZERO && scalars == 0.0 && !self.weight.is_nan();
+                let scalars = self.twist * 0.0 + self.soften * 0.0 + self.weight * 0.0;
+                let finite = matrices == $Mat4::ZERO && vectors == $Vec3::ZERO && scalars == 0.0;
                 if !finite {
                     return Err(IkError::NonFinite);
                 }
@@ -507,14 +528,14 @@ macro_rules! two_bone {
             distance: $t,
         }
 
-        impl crate::batch::two_bone::BatchJob for $Job {
+        impl BatchJob for $Job {
             type Scalar = $t;
             type Correction = $Correction;
             const TINY: f64 = TINY as f64;
             const PARALLEL: f64 = PARALLEL as f64;
 
             #[inline(always)]
-            fn quads(&self) -> [[$t; 4]; crate::batch::two_bone::QUADS] {
+            fn quads(&self) -> [[$t; 4]; lanes::QUADS] {
                 *bytemuck::cast_ref(self)
             }
 
@@ -591,13 +612,13 @@ macro_rules! two_bone {
 
 mod single {
     use super::*;
-    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, JointLimits, f32, Vec3, Quat, Mat4, ArmPose, Vec3A, Vec4, Vec3A::from_vec4, tiny: 1e-6, parallel: 1e-4, lanes: crate::batch::two_bone::solve_many_f32,
+    two_bone!(TwoBoneIk, TwoBoneCorrection, Arm, JointLimits, f32, Vec3, Quat, Mat4, ArmPose, Vec3A, Vec4, Vec3A::from_vec4, tiny: 1e-6, parallel: 1e-4, lanes: super::solve_many_f32,
         other: DTwoBoneIk as_f64 f64, back: as_f32, as_dmat4 as_dvec3);
 }
 
 mod double {
     use super::*;
-    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, DJointLimits, f64, DVec3, DQuat, DMat4, DArmPose, DVec3, DVec4, DVec4::truncate, tiny: 1e-12, parallel: 1e-9, lanes: crate::batch::two_bone::solve_many_f64,
+    two_bone!(DTwoBoneIk, DTwoBoneCorrection, DArm, DJointLimits, f64, DVec3, DQuat, DMat4, DArmPose, DVec3, DVec4, DVec4::truncate, tiny: 1e-12, parallel: 1e-9, lanes: super::solve_many_f64,
         other: TwoBoneIk as_f32 f32, back: as_f64, as_mat4 as_vec3);
 }
 

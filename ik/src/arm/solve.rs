@@ -1,14 +1,14 @@
-//! The arm solver's logic, generic over the precision: the lengths scaled to units of
-//! `L1 + L2`, the checks of a target, the rare cases, and the `cga!` kernel's call with the
-//! sign flip. `solver.rs` wraps it as the public `Arm` and `DArm` (thin twins that convert
-//! glam's types to arrays and back), and the batch's lanes share its scaling and checks.
+//! The arm solve itself: the lengths scaled to units of `L1 + L2`, the checks of a target, the
+//! rare cases, and the `cga!` kernel's call with the sign flip. The public [`super::Arm`]
+//! converts glam's types to arrays around it, and the batch's lanes share its scaling and
+//! checks.
 //!
 //! Vectors are `[x, y, z]` arrays and quaternions `[x, y, z, w]`, with the arithmetic in
 //! glam's order (`dot` left to right, `normalize` as a multiplication by `1 / length`), so
 //! the twins compute what they computed on glam's types.
 
 use crate::kernel::solve_arm;
-use crate::precision::Precision;
+use crate::real::Real;
 use crate::IkError;
 
 /// An arm's lengths as the `cga!` kernel takes them, in units of `L1 + L2`.
@@ -31,7 +31,7 @@ pub(crate) struct UnitArm<T> {
     pub outside: T,
 }
 
-impl<T: Precision> UnitArm<T> {
+impl<T: Real> UnitArm<T> {
     fn new(l1: T, l2: T) -> Self {
         let constant = T::from_f64;
         let (min, max) = ((l1 - l2).abs(), l1 + l2);
@@ -51,9 +51,9 @@ impl<T: Precision> UnitArm<T> {
     }
 }
 
-/// An arm of either precision: its lengths, and what every solve needs of them.
+/// An arm's lengths, and what every solve needs of them (computed once per arm).
 #[derive(Clone, Copy, PartialEq)]
-pub(crate) struct ArmOf<T> {
+pub(crate) struct Solver<T> {
     pub l1: T,
     pub l2: T,
     /// In units of `L1 + L2`: computed once.
@@ -64,41 +64,41 @@ pub(crate) struct ArmOf<T> {
 pub(crate) type Quaternions<T> = ([T; 4], [T; 4]);
 
 #[inline(always)]
-fn dot<T: Precision>(a: [T; 3], b: [T; 3]) -> T {
+fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 #[inline(always)]
-fn scaled<T: Precision>(v: [T; 3], k: T) -> [T; 3] {
+fn scaled<T: Real>(v: [T; 3], k: T) -> [T; 3] {
     [v[0] * k, v[1] * k, v[2] * k]
 }
 
 #[inline(always)]
-fn divided<T: Precision>(v: [T; 3], k: T) -> [T; 3] {
+fn divided<T: Real>(v: [T; 3], k: T) -> [T; 3] {
     [v[0] / k, v[1] / k, v[2] / k]
 }
 
 /// `v / |v|`, as glam's `normalize`.
 #[inline(always)]
-fn normalized<T: Precision>(v: [T; 3]) -> [T; 3] {
+fn normalized<T: Real>(v: [T; 3]) -> [T; 3] {
     scaled(v, T::from_f64(1.0) / dot(v, v).sqrt())
 }
 
 /// The largest of `|x|`, `|y|`, `|z|`, as glam's `abs().max_element()`.
 #[inline(always)]
-fn largest<T: Precision>(v: [T; 3]) -> T {
+fn largest<T: Real>(v: [T; 3]) -> T {
     let max = |a: T, b: T| if a > b { a } else { b };
     max(max(v[0].abs(), v[1].abs()), v[2].abs())
 }
 
 /// A distance as `f64` for [`IkError`], by its shortest decimal form (so an f32 `0.1` reads
 /// `0.1`, not `0.10000000149011612`).
-fn widen<T: Precision>(x: T) -> f64 {
+fn widen<T: Real>(x: T) -> f64 {
     x.to_string().parse().unwrap_or(x.into())
 }
 
 /// The same rotation with `w ≥ 0`, unit.
-fn canonical<T: Precision>(q: [T; 4]) -> [T; 4] {
+fn canonical<T: Real>(q: [T; 4]) -> [T; 4] {
     let inverse = T::from_f64(1.0) / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
     let q = q.map(|c| c * inverse);
     if q[3] < T::from_f64(0.0) {
@@ -111,7 +111,7 @@ fn canonical<T: Precision>(q: [T; 4]) -> [T; 4] {
 /// `Arm::new`'s checks of the lengths, without building the arm: both finite and positive
 /// ([`IkError::InvalidLength`]), neither shorter than `MIN_RATIO` of their sum
 /// ([`IkError::DegenerateArm`]).
-pub(crate) fn check_lengths<T: Precision>(l1: T, l2: T) -> Result<(), IkError> {
+pub(crate) fn check_lengths<T: Real>(l1: T, l2: T) -> Result<(), IkError> {
     let valid = |l: T| l.is_finite() && l > T::from_f64(0.0);
     if !(valid(l1) && valid(l2) && (l1 + l2).is_finite()) {
         Err(IkError::InvalidLength)
@@ -122,7 +122,7 @@ pub(crate) fn check_lengths<T: Precision>(l1: T, l2: T) -> Result<(), IkError> {
     }
 }
 
-impl<T: Precision> ArmOf<T> {
+impl<T: Real> Solver<T> {
     /// See `Arm::new`.
     pub(crate) fn new(l1: T, l2: T) -> Result<Self, IkError> {
         check_lengths(l1, l2)?;
@@ -132,7 +132,7 @@ impl<T: Precision> ArmOf<T> {
     /// [`Self::new`] for lengths [`check_lengths`] accepted.
     #[inline(always)]
     pub(crate) fn from_checked_lengths(l1: T, l2: T) -> Self {
-        ArmOf { l1, l2, unit: UnitArm::new(l1, l2) }
+        Solver { l1, l2, unit: UnitArm::new(l1, l2) }
     }
 
     /// `(|L1 − L2|, L1 + L2)`.
@@ -304,13 +304,13 @@ impl<T: Precision> ArmOf<T> {
 /// Whether the unit direction `n` is on the Z axis as far as the swivel's `+Z` reference is
 /// concerned (the plane through it and `+Z` is then too ill-defined to use).
 #[inline(always)]
-fn on_z_axis<T: Precision>(n: [T; 3]) -> bool {
+fn on_z_axis<T: Real>(n: [T; 3]) -> bool {
     n[0].abs() <= T::AXIS && n[1].abs() <= T::AXIS
 }
 
 /// `turn⁻¹ · q` for the quarter turn about +X that took the world's +Y onto the kernel's +Z
 /// (`turn = (√½, 0, 0, √½)`): written out, `√½ (x − w, y + z, z − y, w + x)`.
-fn turned_back<T: Precision>([x, y, z, w]: [T; 4]) -> [T; 4] {
+fn turned_back<T: Real>([x, y, z, w]: [T; 4]) -> [T; 4] {
     let half = T::from_f64(core::f64::consts::FRAC_1_SQRT_2);
     [half * (x - w), half * (y + z), half * (z - y), half * (w + x)]
 }
@@ -323,7 +323,7 @@ fn turned_back<T: Precision>([x, y, z, w]: [T; 4]) -> [T; 4] {
 /// `+Z`, or `+Y` for an axis on the Z axis (where the plane through the shoulder, the
 /// wrist and `+Z` collapses): `+Y` is the limit of `+Z` for wrists approaching the axis
 /// from `−Y`.
-pub(crate) fn swivel_sin_cos_towards<T: Precision>(axis: [T; 3], side: [T; 3]) -> (T, T) {
+pub(crate) fn swivel_sin_cos_towards<T: Real>(axis: [T; 3], side: [T; 3]) -> (T, T) {
     let along = dot(side, axis);
     let (sin, cos) = if on_z_axis(axis) {
         // r = +Y: axis × r = (−axis.z, 0, axis.x).

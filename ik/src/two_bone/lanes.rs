@@ -1,5 +1,5 @@
-//! Many two-bone jobs at a time: [`crate::TwoBoneIk::solve_many`]'s common case on the arm
-//! batch's SIMD lanes, the job's own vector algebra and the `cga!` kernel in one pass.
+//! Many two-bone jobs at a time: `TwoBoneIk::solve_many`'s common case on the arm batch's SIMD
+//! lanes, the job's own vector algebra and the `cga!` kernel in one pass.
 //!
 //! A chunk of jobs is read into columns (one lane per job: each job's matrix columns are
 //! registers, transposed), solved without a branch per job, and written back. Every chunk is
@@ -14,9 +14,9 @@
 
 use cga_core::Scalar;
 
-use super::{BatchError, Lanes, ScalarOf, MAX_LANES};
+use crate::batch::{BatchError, Lanes, ScalarOf, MAX_LANES};
 use crate::kernel::solve_arm;
-use crate::precision::Precision;
+use crate::real::Real;
 use crate::IkError;
 
 /// How many groups of four numbers of a job the lanes read ([`BatchJob::quads`]).
@@ -24,11 +24,36 @@ pub(crate) const QUADS: usize = 15;
 /// A chunk's jobs as lanes: [`BatchJob::quads`] with lane i from job i.
 pub(crate) type Columns<L> = [[L; 4]; QUADS];
 
+/// What the jobs need of a lane type beyond the arm batch's [`Lanes`]: reading a chunk of jobs
+/// into columns and writing its corrections (through memory unless a lane type has a faster
+/// way: the AVX `f32` lanes transpose registers).
+pub(crate) trait TwoBoneLanes: Lanes {
+    /// The columns of `COUNT` two-bone jobs' numbers ([`BatchJob::quads`]), job i in lane i.
+    #[inline(always)]
+    fn gather_jobs<J: BatchJob<Scalar = ScalarOf<Self>>>(jobs: &[J]) -> Columns<Self> {
+        gather_jobs_through_memory::<Self, J>(jobs)
+    }
+    /// Lane i of the start and mid corrections' `(x, y, z, w)` columns and of `reached` (1 or
+    /// 0) into `corrections[i]` (at most `COUNT`).
+    #[inline(always)]
+    fn scatter_corrections<J: BatchJob<Scalar = ScalarOf<Self>>>(
+        start: [Self; 4],
+        mid: [Self; 4],
+        reached: Self,
+        corrections: &mut [J::Correction],
+    ) {
+        scatter_corrections_through_memory::<Self, J>(start, mid, reached, corrections)
+    }
+}
+
+impl TwoBoneLanes for wide::f32x8 {}
+impl TwoBoneLanes for wide::f64x4 {}
+
 /// What the lanes need of a two-bone job, the same for `TwoBoneIk` and `DTwoBoneIk`
-/// (implemented beside them, in `two_bone.rs`).
+/// (implemented beside them, in `two_bone/mod.rs`).
 pub(crate) trait BatchJob: Copy {
     /// `f32` or `f64`.
-    type Scalar: Precision;
+    type Scalar: Real;
     /// The job's correction type.
     type Correction: Copy;
     /// The job's numbers in groups of four, as the lanes read them, in the job's memory order
@@ -397,7 +422,7 @@ fn blended<L: Lanes>(q: Q<L>, weight: L) -> Q<L> {
 /// Every job of `jobs` into `corrections` on lanes `L`: all checked first (the lowest bad
 /// index, nothing written), then solved chunk by chunk.
 #[inline(always)]
-pub(super) fn solve_jobs<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+pub(crate) fn solve_jobs<L: TwoBoneLanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     jobs: &[J],
     corrections: &mut [J::Correction],
 ) -> Result<(), BatchError> {
@@ -490,10 +515,10 @@ fn certainly_valid<L: Lanes>(c: &Columns<L>) -> bool {
     valid
 }
 
-/// [`Lanes::gather_jobs`] through memory: each job's numbers stored into its lane of every
+/// [`TwoBoneLanes::gather_jobs`] through memory: each job's numbers stored into its lane of every
 /// column, the columns loaded (the portable lanes' way; the AVX lanes transpose registers).
 #[inline(always)]
-pub(super) fn gather_jobs_through_memory<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(jobs: &[J]) -> Columns<L> {
+pub(crate) fn gather_jobs_through_memory<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(jobs: &[J]) -> Columns<L> {
     let mut columns = [[[ScalarOf::<L>::default(); MAX_LANES]; 4]; QUADS];
     for (lane, job) in jobs.iter().enumerate() {
         let quads = job.quads();
@@ -506,10 +531,10 @@ pub(super) fn gather_jobs_through_memory<L: Lanes, J: BatchJob<Scalar = ScalarOf
     columns.map(|quad| quad.map(|values| L::load(&values[..L::COUNT])))
 }
 
-/// [`Lanes::scatter_corrections`] through memory: every column stored, each correction read
+/// [`TwoBoneLanes::scatter_corrections`] through memory: every column stored, each correction read
 /// from its lane (`corrections` may be shorter than a chunk: the padded last one).
 #[inline(always)]
-pub(super) fn scatter_corrections_through_memory<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
+pub(crate) fn scatter_corrections_through_memory<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(
     start: [L; 4],
     mid: [L; 4],
     reached: L,
@@ -533,30 +558,6 @@ fn solve_each<J: BatchJob>(jobs: &[J], corrections: &mut [J::Correction], offset
         *out = job.solve_validated().map_err(|error| BatchError { index: offset + index, error })?;
     }
     Ok(())
-}
-
-/// The f32 jobs on the best lanes this CPU has.
-pub(crate) fn solve_many_f32<J: BatchJob<Scalar = f32>>(
-    jobs: &[J],
-    corrections: &mut [J::Correction],
-) -> Result<(), BatchError> {
-    #[cfg(target_arch = "x86_64")]
-    if let Some(result) = super::avx::solve_jobs_f32(jobs, corrections) {
-        return result;
-    }
-    solve_jobs::<wide::f32x8, J>(jobs, corrections)
-}
-
-/// The f64 jobs on the best lanes this CPU has.
-pub(crate) fn solve_many_f64<J: BatchJob<Scalar = f64>>(
-    jobs: &[J],
-    corrections: &mut [J::Correction],
-) -> Result<(), BatchError> {
-    #[cfg(target_arch = "x86_64")]
-    if let Some(result) = super::avx::solve_jobs_f64(jobs, corrections) {
-        return result;
-    }
-    solve_jobs::<wide::f64x4, J>(jobs, corrections)
 }
 
 #[cfg(test)]
@@ -624,7 +625,7 @@ pub(crate) mod tests {
 
     /// Every chunk of common jobs is solved on the lanes (none left to `solve`), as `solve`
     /// solves it.
-    fn common_jobs_are_solved_on<L: Lanes<Arm = crate::Arm>>() {
+    fn common_jobs_are_solved_on<L: TwoBoneLanes<Arm = crate::Arm>>() {
         let jobs = common_jobs(8 * L::COUNT);
         for chunk in jobs.chunks(L::COUNT) {
             let columns = gather_jobs_through_memory::<L, TwoBoneIk>(chunk);
@@ -653,7 +654,7 @@ pub(crate) mod tests {
             let jobs = common_jobs(64);
             let mut lanes = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];
             // Through the AVX lanes: the same as the portable ones (to rounding: FMA builds).
-            super::super::avx::solve_jobs_f32(&jobs, &mut lanes).unwrap().unwrap();
+            crate::batch::avx::solve_jobs_f32(&jobs, &mut lanes).unwrap().unwrap();
             let mut portable = lanes.clone();
             solve_jobs::<wide::f32x8, TwoBoneIk>(&jobs, &mut portable).unwrap();
             for (a, b) in lanes.iter().zip(&portable) {
