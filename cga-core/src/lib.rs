@@ -22,9 +22,24 @@
 //! assert!((c.e0inf - expected).abs() < 1e-6);
 //! ```
 //!
-//! The language reference (operators, precedence, functions, types and their blades) is in
-//! the repository's README. [`Multivector`] is a dense, run-time reference implementation of
-//! the same algebra, used as the tests' oracle.
+//! # Where to read on
+//!
+//! The language reference is the [`guide`]:
+//!
+//! - [`guide::conventions`]: the basis, the metric, `e0`/`einf`, `up()`, `dual`/`undual`, and
+//!   the quaternion mapping `i = e3∧e2`, `j = e1∧e3`, `k = e2∧e1`;
+//! - [`guide::types`]: every named type, its blades, fixed coefficients and glam conversions;
+//! - [`guide::operators`]: `- * / + - << >> & ^ |`, Rust's precedence and its traps;
+//! - [`guide::functions`]: every built-in function, from `dual` to `log`;
+//! - [`guide::lets_and_naming`]: names, typed lets, typed inputs, `cut`, `unit`, `select`;
+//! - [`guide::helpers`]: [`cga_module!`], `use`, and helpers local to a block;
+//! - [`guide::precision_and_lanes`]: `f32`, `f64`, SIMD lanes and generic blocks ([`Scalar`]);
+//! - [`guide::expansions`]: [`cga_expansion!`] and [`cga_fn!`], [`OperationCount`] and
+//!   `choices`;
+//! - [`guide::errors`]: every compile-time error, with what to write instead.
+//!
+//! [`Multivector`] is a dense, run-time reference implementation of the same algebra, used as
+//! the tests' oracle.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -46,12 +61,42 @@ pub use named::{
 };
 pub use scalar::Scalar;
 
+#[doc = include_str!("../docs/guide.md")]
+pub mod guide {
+    #[doc = include_str!("../docs/conventions.md")]
+    pub mod conventions {}
+
+    #[doc = include_str!("../docs/types.md")]
+    pub mod types {}
+
+    #[doc = include_str!("../docs/operators.md")]
+    pub mod operators {}
+
+    #[doc = include_str!("../docs/functions.md")]
+    pub mod functions {}
+
+    #[doc = include_str!("../docs/lets_and_naming.md")]
+    pub mod lets_and_naming {}
+
+    #[doc = include_str!("../docs/helpers.md")]
+    pub mod helpers {}
+
+    #[doc = include_str!("../docs/precision_and_lanes.md")]
+    pub mod precision_and_lanes {}
+
+    #[doc = include_str!("../docs/expansions.md")]
+    pub mod expansions {}
+
+    #[doc = include_str!("../docs/errors.md")]
+    pub mod errors {}
+}
+
 /// A block of conformal geometric algebra, expanded at compile time to scalar arithmetic.
 ///
 /// The block is a list of `let` statements and a final value (or a tuple of values).
 /// Free names are Rust scalars (`f32`/`f64`) from the surrounding code; values of a named
-/// type enter through a typed let, `let s: DualSphere = s_rust;`. See the README for the full
-/// language.
+/// type enter through a typed let, `let s: DualSphere = s_rust;`. The full language is in
+/// the [`guide`].
 ///
 /// ```
 /// use cga_core::{cga, Rotor};

@@ -102,8 +102,7 @@ macro_rules! float_scalar {
                 // select a branch (so does `core::hint::select_unpredictable`, and so do bit
                 // masks on the floats' bits), and a block's selects depend on the data, so
                 // on inputs the predictor has not learnt it mispredicts about every other
-                // time: the `ik` block 42 → 36 ns (f32), 47 → 40 (f64) on targets in a fresh
-                // order each run. (On one order replayed, the branches looked faster.)
+                // time (benches/README.md has the measurement).
                 let mask = <$v>::splat(self).simd_ge(<$v>::ZERO);
                 mask.bitselect(<$v>::splat(if_nonnegative), <$v>::splat(otherwise)).to_array()[0]
             }
@@ -114,11 +113,10 @@ macro_rules! float_scalar {
 float_scalar!(f32, wide::f32x4);
 float_scalar!(f64, wide::f64x2);
 
-/// `Scalar` for a `wide` lane type, lane by lane (with the `wide` feature).
+/// `Scalar` for a `wide` lane type, lane by lane.
 macro_rules! wide_scalar {
     ($(#[$doc:meta])* $lanes:ident, $t:ident) => {
         $(#[$doc])*
-        #[cfg(feature = "wide")]
         impl Scalar for wide::$lanes {
             #[inline(always)]
             fn from_f64(value: f64) -> Self {
@@ -175,32 +173,27 @@ macro_rules! wide_scalar {
 }
 
 wide_scalar!(
-/// Eight `f32` lanes: a `cga!` block over `f32x8` solves eight inputs per call (with the
-/// `wide` feature).
+/// Eight `f32` lanes: a `cga!` block over `f32x8` solves eight inputs per call.
 ///
 /// ```
-/// # #[cfg(feature = "wide")] {
 /// use cga_core::{cga, Scalar};
 /// use wide::f32x8;
 /// let x = f32x8::from([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]);
 /// let squared: f32x8 = cga! { let p = up(x, x, x); -2.0 * (p << e0) };
 /// assert_eq!(squared.to_array()[1], 12.0);
-/// # }
 /// ```
     f32x8, f32
 );
 
 wide_scalar!(
-/// Four `f64` lanes, likewise (with the `wide` feature).
+/// Four `f64` lanes, likewise.
 ///
 /// ```
-/// # #[cfg(feature = "wide")] {
 /// use cga_core::{cga, Scalar};
 /// use wide::f64x4;
 /// let x = f64x4::from([1.0, 2.0, 3.0, 4.0]);
 /// let squared: f64x4 = cga! { let p = up(x, x, x); -2.0 * (p << e0) };
 /// assert_eq!(squared.to_array()[3], 48.0);
-/// # }
 /// ```
     f64x4, f64
 );
