@@ -4,6 +4,12 @@
 //! drives every type; [`assert_close`] compares two dense multivectors coefficient-wise.
 #![forbid(unsafe_code)]
 
+/// The README's examples, compiled and run as this crate's doctests, so the front door cannot
+/// drift from the code.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct ReadmeDoctests;
+
 use cga_core::{
     Circle, ConformalVector, DualCircle, DualFlatPoint, DualLine, DualOriginSphere, DualPlane, DualPointPair,
     DualSphere, FlatPoint, Line, Motor, Multivector, Plane, Point, PointPair, Pseudoscalar, Rotor, Sphere, Translator,
