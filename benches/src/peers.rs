@@ -36,7 +36,7 @@ macro_rules! peers {
                 arm.solve_many(t, s, p).expect("reachable targets")
             });
             // In f32 the paper's listing returns NaN for some targets (square roots of radicands
-            // rounded below 0, issue 10): f64 only.
+            // rounded below 0): f64 only.
             if $natural {
                 visitor.visit("cga_natural", per_target(|t: $Vec3, s| pose(natural::solve(l1, l2, t.to_array(), s))));
             }

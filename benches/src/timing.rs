@@ -36,7 +36,7 @@ pub trait Visitor<V, S, P> {
 /// `black_box`, so nothing about their contents is known to the optimiser). Not each value
 /// through `black_box`: that copies it to the stack first, and where LLVM then reads the copy
 /// at another width (a `Vec3`'s y and z as one 8-byte load), the failed store forwarding
-/// stalls every solve (the paper's listing in f64: 81 ns with it, 27 without, the same code).
+/// stalls every solve (benches/README.md has the measurement).
 ///
 /// ```
 /// let mut solve_all = benches::timing::per_target(|t: f32, s: f32| t + s);
@@ -56,7 +56,7 @@ pub fn per_target<V: Copy, S: Copy, P>(solve: impl Fn(V, S) -> P) -> impl FnMut(
 /// [`per_target`] for inputs too large to copy per call, such as a two-bone job (240 bytes):
 /// `solve` takes each by reference, as a caller iterating over its jobs does. Passed by value,
 /// each job is copied through the stack (a `memcpy` call per job), a cost of the harness, not
-/// of the solve (`TwoBoneIk::solve` 144 ns with the copy, 120 without, the same code).
+/// of the solve (benches/README.md has the measurement).
 ///
 /// ```
 /// let mut solve_all = benches::timing::per_job(|job: &[f32; 64], s: f32| job[63] + s);

@@ -1,6 +1,6 @@
 //! The swivel's sine and cosine without a library call, for the scalar solvers.
 //!
-//! `sin_cos` from the standard library is a call into libm (43 of the f32 solve's 277
+//! `sin_cos` from the standard library is a call into libm (a sixth of the f32 solve's
 //! instructions, and every value live across the call is spilled, since the x86-64 ABI saves
 //! no vector register). These are `wide`'s algorithms (Agner Fog's vector class library: the
 //! angle reduced by π/2 in three parts, then minimax polynomials on [−π/4, π/4]), written on
@@ -61,7 +61,7 @@ pub(crate) fn sin_cos_f32(angle: f32) -> (f32, f32) {
 
 /// `(sine, cosine)`, swapped where `quadrant` is odd, without a branch (by SSE masks: LLVM
 /// makes a scalar select a branch, which mispredicts every other solve on new angles). One
-/// mask on both lanes: two `Scalar::select`s measured 34.9 → 35.5 ns. (The f64 form's `if`
+/// mask on both lanes, which measured faster than two `Scalar::select`s. (The f64 form's `if`
 /// LLVM compiles without a branch.)
 #[inline(always)]
 fn swapped_if_odd_f32((sine, cosine): (f32, f32), quadrant: i32) -> (f32, f32) {
@@ -72,7 +72,7 @@ fn swapped_if_odd_f32((sine, cosine): (f32, f32), quadrant: i32) -> (f32, f32) {
     (sine, cosine)
 }
 
-/// [`polynomials_f64`] for f32 (lanes 0 and 1 of `wide`'s `f32x4`; f32 solve 30.3 → 29.8 ns).
+/// [`polynomials_f64`] for f32 (lanes 0 and 1 of `wide`'s `f32x4`).
 #[inline(always)]
 fn polynomials_f32(x: f32, x2: f32) -> (f32, f32) {
     use wide::f32x4;
@@ -139,8 +139,7 @@ pub(crate) fn sin_cos_f64(angle: f64) -> (f64, f64) {
 
 /// The sine and cosine of the reduced angle `x` (`x2 = x²`) by their polynomials, side by side
 /// in the two lanes of an SSE register (`wide`'s `f64x2`; plain numbers on other targets):
-/// half the multiplications and additions of two scalar evaluations (f64 solve 38.8 → 36.3
-/// ns), each lane the same operations in the same order as one, so the same bits as the
+/// half the multiplications and additions of two scalar evaluations, each lane the same operations in the same order as one, so the same bits as the
 /// batch's lanes.
 #[inline(always)]
 fn polynomials_f64(x: f64, x2: f64) -> (f64, f64) {

@@ -30,7 +30,7 @@ fn the_elbow_lies_on_the_papers_circle() {
 
 #[test]
 fn table_one_as_one_call() {
-    // pw = (1.1, 1.1, 1.1), swivel π, L1 = 1.4, L2 = 1.3: the and README's example.
+    // pw = (1.1, 1.1, 1.1), swivel π, L1 = 1.4, L2 = 1.3: the README's example.
     let pw = glam::Vec3::new(1.1, 1.1, 1.1);
     let pose = ik::solve(pw, std::f32::consts::PI, 1.4, 1.3).unwrap();
     let (_, wrist) = ik::Arm::new(1.4, 1.3).unwrap().forward(&pose);

@@ -1,4 +1,4 @@
-//! Issue 10's suite: everyday CGA algorithms of pygae/clifford's `clifford/tools/g3c`,
+//! The g3c suite: everyday CGA algorithms of pygae/clifford's `clifford/tools/g3c`,
 //! ported plainly (no `cut`, `unit` or `select`; the library's helpers such as
 //! `normalise_n_minus_1` and `meet` written out), each written once (`suite!`) and run three
 //! ways: the `cga!` expansion in f64 (what is under test), the same expansion in double-double,
@@ -180,7 +180,7 @@ fn every_expansion_is_accurate_in_f64() {
             worst = worst.max(relative_error(&(algorithm.expanded_f64)(&x), &truth));
             worst_stepwise = worst_stepwise.max(relative_error(&(algorithm.reference_f64)(&x), &truth));
         }
-        // Issue 10's bound, or no worse than evaluating the lines one by one in f64.
+        // 1e-11 relative, or no worse than evaluating the lines one by one in f64.
         assert!(
             worst <= 1e-11 || worst <= worst_stepwise,
             "{}: {worst:e} (step by step {worst_stepwise:e})",

@@ -2,9 +2,8 @@
 //! benchmark row), line by line in `cga!` as the paper writes it — no `cut`,
 //! `unit` or `select`, the `q3` slip fixed (`c4` → `c3`) and the elbow's `−qi` as `+qi` for
 //! this project's rotor convention — against the same lines on the
-//! dense reference `Multivector`, and its cost today: the baseline issue 10's optimiser is
-//! measured against (Maple's simplification: 82 mul / 42 add / 5 div / 7 sqrt; the hand-tuned
-//! `ik` block: 65 / 27 / 4 / 4).
+//! dense reference `Multivector`, and its cost: a bound that may only go down, below Maple's
+//! simplification (82 mul / 42 add / 5 div / 7 sqrt; the hand-tuned `ik` block: 65 / 27 / 4 / 4).
 //!
 //! `let qs: Rotor` and `let p_e: Point` type: the blades that vanish only through relations
 //! between earlier results (the elbow lies on the sphere it was cut from) are found to be 0 by
@@ -156,7 +155,7 @@ fn the_expansion_is_as_accurate_as_step_by_step_evaluation_in_f32() {
     assert!(typical && nan && misses && worst, "expanded {expanded:?} vs step by step {stepwise:?}");
 }
 
-/// Issue 10's transparency: the expansion reports what the optimiser chose, the norm
+/// Transparency: the expansion reports what the optimiser chose, the norm
 /// numbering (the turned swivel plane's norm is the plane's), the numbering of a sum's part,
 /// the best of three among them, the roots' quotients and the products' shared factors.
 #[test]

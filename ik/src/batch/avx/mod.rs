@@ -58,9 +58,8 @@ pub(in crate::batch) fn solve_batch_f64(
 /// arm batch's checks run in the AVX2 copy on every CPU (LLVM vectorises their loop to 512
 /// bits where it may), the poses
 /// are written one 256-bit store each (LLVM merged pairs of them with 512-bit shuffles), and
-/// a padded last chunk's arrays are made out of line, only for such a chunk. Measured with
-/// `min_time`: `TwoBoneIk::solve_many` 21.8 → 20.2 ns, `solve_many` f32 4.5 → 4.2 ns per
-/// target (with the 512-bit instructions left in, 5.7), f64 9.9 → 9.5.
+/// a padded last chunk's arrays are made out of line, only for such a chunk (benches/README.md
+/// has the measurements).
 #[derive(Clone, Copy, PartialEq)]
 enum Level {
     Avx512Vl,
