@@ -3,11 +3,12 @@
 //! filter per product (kingdon's design: `^` keeps grade a+b, `<<` keeps grade b−a).
 //!
 //! The null basis users see (`e0 = ½(e5 − e4)`, `einf = e4 + e5`) is a change of basis done
-//! at the edges, in [`crate::blade`].
+//! at the edges, by the blade names' module, which builds on this one.
 
 use std::collections::BTreeMap;
 
-use crate::polynomial::{Atoms, Polynomial, Rational};
+use crate::polynomial::{Atoms, Polynomial};
+use crate::rational::Rational;
 
 /// An orthonormal basis blade: bit 0..=4 stand for `e1 e2 e3 e4 e5`, in that order.
 pub type Mask = u8;

@@ -1,5 +1,6 @@
-//! Blade names and the change of basis between what users write (the null basis `e0`,
-//! `einf`) and what the product engine computes in (the orthonormal `e4`, `e5`).
+//! Blade names, the change of basis between what users write (the null basis `e0`, `einf`)
+//! and what the product engine computes in (the orthonormal `e4`, `e5`), and the conformal
+//! point built in the null basis.
 //!
 //! A blade name is `e` followed by distinct basis indices, optionally ending in `inf`:
 //! `e1`, `e12`, `e31` (= −`e13`), `e0inf`, `e123inf`, `e45`. The factors are joined by the
@@ -7,7 +8,8 @@
 //! two spellings of the same two dimensions and do not mix in one name.
 
 use crate::algebra::{Mask, Multivector, E4, E5};
-use crate::polynomial::{Polynomial, Rational};
+use crate::polynomial::{Atoms, Polynomial};
+use crate::rational::Rational;
 use std::collections::BTreeMap;
 
 /// A basis vector as written in a blade name.
@@ -106,7 +108,7 @@ impl NullBlade {
 
 fn outer_of(factors: &[BasisVector]) -> Multivector {
     // Rational coefficients only: no atoms are involved.
-    let atoms = crate::polynomial::Atoms::default();
+    let atoms = Atoms::default();
     factors.iter().fold(Multivector::blade(0, Rational::ONE), |acc, v| {
         acc.product(&v.value(), crate::algebra::Product::Outer, &atoms)
     })
@@ -229,10 +231,23 @@ pub fn to_null_basis(mv: &Multivector) -> BTreeMap<NullBlade, Polynomial> {
 
 /// The orthonormal-basis multivector with the given null-basis coefficients.
 pub fn from_null_basis(coefficients: impl IntoIterator<Item = (NullBlade, Polynomial)>) -> Multivector {
-    let atoms = crate::polynomial::Atoms::default();
+    let atoms = Atoms::default();
     coefficients
         .into_iter()
         .fold(Multivector::zero(), |acc, (blade, value)| acc.add(&blade.value().scale(&value, &atoms)))
+}
+
+/// The conformal point `up(x) = x + ½|x|² einf + e0` of Euclidean coordinates.
+pub fn up(coordinates: &[Polynomial], atoms: &Atoms) -> Multivector {
+    let square = coordinates.iter().fold(Polynomial::zero(), |acc, c| acc.add(&c.mul(c, atoms)));
+    let mut null = vec![
+        (NullBlade::ORIGIN, Polynomial::constant(Rational::ONE)),
+        (NullBlade::INFINITY, square.scale(Rational::new(1, 2))),
+    ];
+    for (i, c) in coordinates.iter().enumerate() {
+        null.push((NullBlade { euclidean: 1 << i, ..NullBlade::SCALAR }, c.clone()));
+    }
+    from_null_basis(null)
 }
 
 #[cfg(test)]

@@ -2,7 +2,8 @@
 //! `syn::Error` on the sub-expression at fault, and reported together (one
 //! `compile_error!` each), instead of stopping at the first.
 
-use quote::ToTokens;
+use proc_macro2::TokenStream;
+use quote::{quote, ToTokens};
 
 /// Collects every error of the block instead of stopping at the first.
 #[derive(Default)]
@@ -48,4 +49,11 @@ impl Errors {
     pub fn into_result(self) -> Result<(), syn::Error> {
         self.0.map_or(Ok(()), Err)
     }
+}
+
+/// The errors as `compile_error!`s in a block of type `!`, so several errors can stand in
+/// expression position and no type error follows them.
+pub fn compile_errors(error: &syn::Error) -> TokenStream {
+    let errors = error.to_compile_error();
+    quote!({ #errors ::core::unreachable!() })
 }

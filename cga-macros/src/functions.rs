@@ -1,7 +1,7 @@
 //! The built-in function vocabulary, in one table: every function a block can call, its
 //! arities, and — for the scalar functions that stay in the generated code — the
 //! `cga_core::Scalar` method that computes them at run time and how an expansion counts them.
-//! The parser knows no function names; `expand` looks names up here and dispatches on
+//! A call is parsed by its name alone; the expander looks the name up here and dispatches on
 //! [`Builtin`]; the symbolic atoms and the emitted graph carry a [`ScalarFunction`].
 
 /// A scalar function that stays in the generated code as a call of a `cga_core::Scalar`
@@ -69,7 +69,7 @@ impl ScalarFunction {
     }
 }
 
-/// What a built-in function does; `expand` has one arm per variant.
+/// What a built-in function does; the expander has one arm per variant.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum Builtin {
     Dual,

@@ -35,7 +35,8 @@
 use std::collections::HashMap;
 
 use crate::functions::ScalarFunction;
-use crate::polynomial::{Atom, AtomId, Atoms, Polynomial, Rational};
+use crate::polynomial::{Atom, AtomId, Atoms, Polynomial};
+use crate::rational::Rational;
 
 /// The field's prime, 2⁶¹ − 1.
 const PRIME: u64 = (1 << 61) - 1;

@@ -5,7 +5,8 @@
 use crate::algebra::Multivector;
 use crate::blade::{self, NullBlade};
 use crate::identity;
-use crate::polynomial::{Atoms, Polynomial, Rational};
+use crate::polynomial::{Atoms, Polynomial};
+use crate::rational::Rational;
 use crate::types::{field_blade, NamedType, Storage, NAMED_TYPES};
 
 /// The blades a value can have, by canonical name (`scalar`, `e1`, `e0inf`, …).

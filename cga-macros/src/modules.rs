@@ -11,33 +11,13 @@
 
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote, ToTokens};
-use syn::{Item, ItemMod, ItemUse, Stmt, UseTree, Visibility};
+use syn::{Item, ItemMod, Stmt, Visibility};
 
-use crate::errors::Errors;
-use crate::parse::{self, RawBlock};
-
-/// The path a `use` names, as written (`g3c`, `crate::g3c`), or `None` for globs, groups and
-/// renames other than the marker's `as _`.
-fn used_path(tree: &UseTree) -> Option<(Vec<syn::Ident>, bool)> {
-    match tree {
-        UseTree::Name(name) => Some((vec![name.ident.clone()], false)),
-        UseTree::Rename(rename) if rename.rename == "_" => Some((vec![rename.ident.clone()], true)),
-        UseTree::Path(path) => {
-            let (mut rest, marker) = used_path(&path.tree)?;
-            rest.insert(0, path.ident.clone());
-            Some((rest, marker))
-        }
-        _ => None,
-    }
-}
+use crate::errors::{compile_errors, Errors};
+use crate::parse::{self, used_path, RawBlock};
 
 fn path_text(path: &[syn::Ident]) -> String {
     path.iter().map(ToString::to_string).collect::<Vec<_>>().join("::")
-}
-
-/// `use name as _;`: the mark of a module already pasted into this block.
-pub fn is_marker(item: &ItemUse) -> bool {
-    used_path(&item.tree).is_some_and(|(_, marker)| marker)
 }
 
 /// If the block uses a module not yet pasted, the call of that module's macro that pastes it
@@ -59,7 +39,7 @@ pub fn dispatch(input: &TokenStream, callback: TokenStream) -> Option<TokenStrea
                     &item.tree,
                     "a cga! block uses a cga_module! by its path alone: `use name;` or `use path::to::name;`",
                 );
-                return Some(crate::compile_errors(&error));
+                return Some(compile_errors(&error));
             }
         }
     }

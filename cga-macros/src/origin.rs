@@ -21,7 +21,8 @@ use crate::algebra::{Multivector, Product};
 use crate::blade::{self, Lookup, NullBlade};
 use crate::functions::{self, Builtin};
 use crate::parse::{Block, Expr, ExprKind};
-use crate::polynomial::{Atoms, Polynomial, Rational};
+use crate::polynomial::{Atoms, Polynomial};
+use crate::rational::Rational;
 
 /// Whether the block reads only points' coordinates and scalars, through translation-covariant
 /// operations (the module's rule).

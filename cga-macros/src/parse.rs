@@ -4,10 +4,10 @@
 use proc_macro2::TokenStream;
 use quote::ToTokens;
 use syn::parse::{Parse, ParseStream};
-use syn::{BinOp, Expr as RustExpr, Ident, Item, ItemFn, Lit, Pat, Stmt, Type, UnOp};
+use syn::{BinOp, Expr as RustExpr, Ident, Item, ItemFn, ItemUse, Lit, Pat, Stmt, Type, UnOp, UseTree};
 
 use crate::errors::Errors;
-use crate::polynomial::Rational;
+use crate::rational::Rational;
 
 /// A whole `cga!` block (or a helper's body).
 pub struct Block {
@@ -131,8 +131,8 @@ fn parse_statements(statements: Vec<Stmt>, top_level: bool, errors: &mut Errors)
                 function.sig.fn_token,
                 "a helper cannot define helpers: define this one beside it, in the block or the module",
             ),
-            // `use module as _;` marks a module already pasted (see `modules`).
-            Stmt::Item(Item::Use(item)) if top_level && crate::modules::is_marker(&item) => {}
+            // `use module as _;` marks a module already pasted into the block.
+            Stmt::Item(Item::Use(item)) if top_level && is_marker(&item) => {}
             Stmt::Item(item) => errors.spanned(
                 item,
                 "this item is not part of a cga! block: a block holds `fn` helpers, `use module;` of a \
@@ -229,6 +229,26 @@ pub fn parse_helper(function: ItemFn, errors: &mut Errors) -> Option<Helper> {
         return None;
     }
     Some(Helper { name: sig.ident, parameters, output: output?, body: body?, text })
+}
+
+/// The path a `use` names, as written (`g3c`, `crate::g3c`), or `None` for globs, groups and
+/// renames other than the marker's `as _`.
+pub fn used_path(tree: &UseTree) -> Option<(Vec<syn::Ident>, bool)> {
+    match tree {
+        UseTree::Name(name) => Some((vec![name.ident.clone()], false)),
+        UseTree::Rename(rename) if rename.rename == "_" => Some((vec![rename.ident.clone()], true)),
+        UseTree::Path(path) => {
+            let (mut rest, marker) = used_path(&path.tree)?;
+            rest.insert(0, path.ident.clone());
+            Some((rest, marker))
+        }
+        _ => None,
+    }
+}
+
+/// `use name as _;`: the mark of a module already pasted into this block.
+fn is_marker(item: &ItemUse) -> bool {
+    used_path(&item.tree).is_some_and(|(_, marker)| marker)
 }
 
 fn parse_let(local: syn::Local, errors: &mut Errors) -> Option<Let> {

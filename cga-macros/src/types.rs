@@ -1,10 +1,12 @@
 //! The named types: the one definition of every type's blade layout. `cga-core`'s structs
-//! have exactly these fields (a test compares them through [`crate::__layouts`] and the oracle
-//! tests prove each field means the same blade on both sides).
+//! have exactly these fields (a test of `cga-core` compares them through the macro that
+//! lists these layouts, and the oracle tests prove each field means the same blade on both
+//! sides).
 
 use crate::algebra::Multivector;
 use crate::blade::{self, Lookup, NullBlade};
-use crate::polynomial::{Access, Atom, Atoms, Polynomial, Rational};
+use crate::polynomial::{Access, Atom, Atoms, Polynomial};
+use crate::rational::Rational;
 
 /// How a named type stores its coefficients.
 pub enum Storage {
@@ -156,14 +158,14 @@ impl NamedType {
             }
             Storage::Point => {
                 let coordinates: Vec<Polynomial> = POINT_FIELDS.iter().map(|(f, _)| read(Access::Field(f))).collect();
-                crate::expand::up(&coordinates, atoms)
+                blade::up(&coordinates, atoms)
             }
             Storage::Dense => Multivector::from_terms((0u8..32).map(|mask| (mask, read(Access::Index(mask))))),
         }
     }
 
     /// The coefficient to store in each field of this type for `value`, which must fit the
-    /// type (see [`crate::infer::check_fits`]).
+    /// type: hold none of the other blades, and the fixed coefficients exactly.
     pub fn output_fields(&self, value: &Multivector) -> Vec<Polynomial> {
         let null = blade::to_null_basis(value);
         let get = |blade: NullBlade| null.get(&blade).cloned().unwrap_or_default();

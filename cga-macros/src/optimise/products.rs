@@ -3,9 +3,9 @@
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
-use super::{counted, Graph, Node, NodeId, Optimised};
+use super::graph::{counted, Graph, Node, NodeId, Optimised};
 use crate::functions::Cost;
-use crate::polynomial::Rational;
+use crate::rational::Rational;
 
 /// A factor of a product being re-associated: a node of the old graph, or a product of two
 /// factors shared by several products.
@@ -60,8 +60,8 @@ fn earliest_order(ready: &[u32]) -> Vec<(usize, usize)> {
 /// waits for one multiplication, not a chain. A product's value does not depend on its
 /// association beyond rounding (`n` roundings of `n + 1` factors, whatever the order).
 ///
-/// (Counting only the pairs that delay no product, by the same latencies, shares less — the
-/// `ik` block 61 multiplications against 58 — and measured no faster.)
+/// Every shared pair counts, also one that delays a product: counting only the pairs that
+/// delay none, by the same latencies, shares fewer multiplications and runs no faster.
 pub(super) fn shared_products(optimised: &Optimised) -> Optimised {
     let Optimised { nodes, outputs, reachable, uses, .. } = optimised;
     let is_mul = |id: NodeId| matches!(nodes[id], Node::Mul(..));

@@ -12,7 +12,8 @@
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use crate::functions::ScalarFunction;
-use crate::polynomial::{Atom, AtomId, Atoms, Monomial, Polynomial, Rational};
+use crate::polynomial::{Atom, AtomId, Atoms, Monomial, Polynomial};
+use crate::rational::Rational;
 
 /// The square roots whose every odd power meets another root's of the opposite sign (the
 /// candidates for [`merged`], which then need the root no more), in id order.

@@ -119,9 +119,9 @@ fn pose_of<T: Real>((shoulder, elbow): Quaternions<T>) -> ArmPose<T> {
     ArmPose { shoulder: T::quat(shoulder), elbow: T::quat(elbow) }
 }
 
-/// `v · k`, on glam's vectors.
+/// `length` times the basis vector `index` (0: X, 1: Y, 2: Z), as a glam vector.
 #[inline(always)]
-fn axis<T: Real>(index: usize, length: T) -> T::Vec3 {
+pub(crate) fn axis<T: Real>(index: usize, length: T) -> T::Vec3 {
     let zero = T::from_f64(0.0);
     let mut v = [zero; 3];
     v[index] = length;
@@ -279,6 +279,12 @@ impl<T: Real> Arm<T> {
         self.arm.check(pw.into(), swivel)
     }
 
+    /// The lengths in units of `L1 + L2`, as the kernel takes them.
+    #[inline(always)]
+    pub(crate) fn unit(&self) -> UnitArm<T> {
+        self.arm.unit
+    }
+
     /// The swivel angle (radians, in `(−π, π]`) at which the elbow sits at `elbow_pos` for a
     /// wrist at `wrist_pos`: the inverse of the swivel parameter of [`Arm::solve`]. The angle
     /// is measured about the shoulder→wrist direction from the swivel reference (`+Z`, or `+Y`
@@ -392,35 +398,6 @@ impl<T: Real> Arm<T> {
         let arm = self.solve(hand_pos, swivel)?;
         let wrist = T::conjugate(arm.shoulder * arm.elbow) * hand_rot;
         Ok(ArmPose7 { shoulder: arm.shoulder, elbow: arm.elbow, wrist: canonical::<T>(wrist) })
-    }
-}
-
-impl<T: Real> crate::batch::BatchArm for Arm<T> {
-    type Scalar = T;
-    type Vec3 = T::Vec3;
-    type Pose = ArmPose<T>;
-    #[inline(always)]
-    fn certainly_valid(&self, pw: T::Vec3, swivel: T) -> bool {
-        Arm::certainly_valid(self, pw, swivel)
-    }
-    fn check(&self, pw: T::Vec3, swivel: T) -> Result<(), IkError> {
-        Arm::check(self, pw, swivel)
-    }
-    #[inline(always)]
-    fn unit(&self) -> UnitArm<T> {
-        self.arm.unit
-    }
-    fn padding(&self) -> T::Vec3 {
-        let (min, max) = self.reach();
-        axis(0, T::from_f64(0.5) * (min + max))
-    }
-    #[inline]
-    fn solve_reachable(&self, pw: T::Vec3, swivel: T) -> ArmPose<T> {
-        Arm::solve_reachable(self, pw, swivel)
-    }
-    fn unset() -> ArmPose<T> {
-        let identity = T::quat([0.0, 0.0, 0.0, 1.0].map(T::from_f64));
-        ArmPose { shoulder: identity, elbow: identity }
     }
 }
 

@@ -10,7 +10,7 @@ use core::fmt;
 use cga_core::Scalar;
 use glam::{DVec3, Vec3};
 
-use crate::arm::{Arm, ArmPose, UnitArm};
+use crate::arm::{axis, Arm, ArmPose, UnitArm};
 use crate::kernel::solve_arm;
 use crate::real::Real;
 use crate::IkError;
@@ -61,6 +61,35 @@ pub(crate) trait BatchArm {
     fn solve_reachable(&self, pw: Self::Vec3, swivel: Self::Scalar) -> Self::Pose;
     /// A placeholder pose.
     fn unset() -> Self::Pose;
+}
+
+impl<T: Real> BatchArm for Arm<T> {
+    type Scalar = T;
+    type Vec3 = T::Vec3;
+    type Pose = ArmPose<T>;
+    #[inline(always)]
+    fn certainly_valid(&self, pw: T::Vec3, swivel: T) -> bool {
+        Arm::certainly_valid(self, pw, swivel)
+    }
+    fn check(&self, pw: T::Vec3, swivel: T) -> Result<(), IkError> {
+        Arm::check(self, pw, swivel)
+    }
+    #[inline(always)]
+    fn unit(&self) -> UnitArm<T> {
+        Arm::unit(self)
+    }
+    fn padding(&self) -> T::Vec3 {
+        let (min, max) = self.reach();
+        axis(0, T::from_f64(0.5) * (min + max))
+    }
+    #[inline]
+    fn solve_reachable(&self, pw: T::Vec3, swivel: T) -> ArmPose<T> {
+        Arm::solve_reachable(self, pw, swivel)
+    }
+    fn unset() -> ArmPose<T> {
+        let identity = T::quat([0.0, 0.0, 0.0, 1.0].map(T::from_f64));
+        ArmPose { shoulder: identity, elbow: identity }
+    }
 }
 
 /// The lengths of the three slices agree.

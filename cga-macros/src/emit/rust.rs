@@ -1,28 +1,18 @@
-//! Named graph → straight-line scalar Rust: every node used more than once (and every call
-//! and division) becomes a `let t…`, the rest is inlined with explicit parentheses, and the
-//! whole is a generic function of the block's Rust inputs plus its call.
+//! The Rust back end: the planned statements as straight-line scalar Rust, the inlined
+//! nodes with explicit parentheses, the whole a generic function of the block's Rust inputs
+//! (over `T: Scalar`, so lanes too) plus its call; the same statements as source text for
+//! inspection; and `cga_expansion!`'s data.
 
 use std::collections::HashMap;
 
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
+use super::{plan, Emitted, Form};
 use crate::expand::{Expansion, Input};
 use crate::optimise::{Node, NodeId, OperationCount, Optimised};
 use crate::polynomial::Access;
 use crate::types::{NamedType, Storage};
-
-/// The generated code of a block.
-pub struct Emitted {
-    /// The block's replacement: a generic function and its call.
-    pub tokens: TokenStream,
-    /// What was named automatically, and why, one line each.
-    pub choices: String,
-    /// The function body, one statement per line (each `let` with why it is one), for
-    /// inspection.
-    pub source: String,
-    pub operations: OperationCount,
-}
 
 fn type_tokens(ty: &NamedType) -> TokenStream {
     match ty.storage {
@@ -36,7 +26,8 @@ fn type_tokens(ty: &NamedType) -> TokenStream {
 
 /// Generates the scalar code for an expansion.
 pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
-    let Optimised { nodes, outputs, reachable, uses, operations, choices } = optimised;
+    let forms = plan(&optimised);
+    let Optimised { nodes, outputs, operations, choices, .. } = optimised;
     let params: Vec<&Input> = expansion.inputs.iter().collect();
     let mut names: HashMap<NodeId, TokenStream> = HashMap::new();
     // Inlined nodes without their parentheses, for output fields.
@@ -44,7 +35,7 @@ pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
     let mut statements = Vec::new();
     // Why each statement is a `let` (shown in the source, not generated).
     let mut reasons = Vec::new();
-    for &id in &reachable {
+    for (id, form) in forms {
         let expression = match &nodes[id] {
             Node::Constant(c) => {
                 let magnitude = c.abs().to_f64();
@@ -101,20 +92,21 @@ pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
                 }
             }
         };
-        let simple = matches!(nodes[id], Node::Constant(_) | Node::Input(..));
-        if simple || (uses[id] <= 1 && !matches!(nodes[id], Node::Call(..) | Node::Div(..))) {
-            // Single-use nodes are inlined, parenthesised so precedence is explicit.
-            names.insert(id, if simple { expression.clone() } else { quote!((#expression)) });
-            bare.insert(id, expression);
-        } else {
-            let name = format_ident!("t{}", statements.len());
-            statements.push(quote!(let #name = #expression;));
-            reasons.push(match nodes[id] {
-                Node::Call(..) => "a call".to_string(),
-                Node::Div(..) => "a division".to_string(),
-                _ => format!("used {} times", uses[id]),
-            });
-            names.insert(id, quote!(#name));
+        match form {
+            Form::Leaf => {
+                names.insert(id, expression.clone());
+                bare.insert(id, expression);
+            }
+            Form::Inline => {
+                names.insert(id, quote!((#expression)));
+                bare.insert(id, expression);
+            }
+            Form::Named { index, reason } => {
+                let name = format_ident!("t{}", index);
+                statements.push(quote!(let #name = #expression;));
+                reasons.push(reason);
+                names.insert(id, quote!(#name));
+            }
         }
     }
 
@@ -161,6 +153,38 @@ pub fn emit(expansion: &Expansion, optimised: Optimised) -> Emitted {
     }};
     let choices = expansion.choices.iter().chain(&choices).cloned().collect::<Vec<_>>().join("\n");
     Emitted { tokens, choices, source: source.join("\n"), operations }
+}
+
+/// `cga_expansion!`'s value: the emitted source, choices and operation counts as a
+/// `cga_core::Expansion`.
+pub fn expansion_data(emitted: Emitted) -> TokenStream {
+    let Emitted { source, choices, operations, .. } = emitted;
+    let OperationCount {
+        additions,
+        multiplications,
+        divisions,
+        square_roots,
+        negations,
+        trigonometric,
+        sign_functions,
+        comparisons,
+    } = operations;
+    quote! {
+        ::cga_core::Expansion {
+            source: #source,
+            choices: #choices,
+            operations: ::cga_core::OperationCount {
+                additions: #additions,
+                multiplications: #multiplications,
+                divisions: #divisions,
+                square_roots: #square_roots,
+                negations: #negations,
+                trigonometric: #trigonometric,
+                sign_functions: #sign_functions,
+                comparisons: #comparisons,
+            },
+        }
+    }
 }
 
 /// Renders generated tokens the way rustfmt would write a simple expression: `T::sqrt(t0)`,

@@ -1,19 +1,14 @@
-//! Symbolic multivectors → one named expression graph: the optimiser's stage. Each output
-//! coefficient (an exact polynomial over the inputs and the named temporaries) is factored
-//! Horner-style and built into a hash-consed graph, so a sub-expression reached from
-//! anywhere — the same sum, product, call or reciprocal — is one node, and the operations
-//! are counted from the nodes the outputs reach. Around the build, two rewrites kept where
-//! they make the block cheaper: before it, quotients of square roots as one root
-//! ([`roots`]); after it, the products' shared factors multiplied once ([`products`]).
+//! The optimiser's graph: each output coefficient (an exact polynomial over the inputs and
+//! the named temporaries) factored Horner-style and built into a hash-consed graph, so a
+//! sub-expression reached from anywhere — the same sum, product, call or reciprocal — is one
+//! node; a named sum written out inside another polynomial read back as the name where that
+//! makes the code cheaper; and the operations counted from the nodes the outputs reach.
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
-use crate::expand::Expansion;
 use crate::functions::{Cost, ScalarFunction};
-use crate::polynomial::{Access, Atom, AtomId, Atoms, Polynomial, Rational};
-
-mod products;
-mod roots;
+use crate::polynomial::{Access, Atom, AtomId, Atoms, Polynomial};
+use crate::rational::Rational;
 
 /// A node of the graph: its index.
 pub type NodeId = usize;
@@ -64,8 +59,9 @@ pub struct OperationCount {
 type Variable = (AtomId, bool);
 type Term = (BTreeMap<Variable, u32>, Rational);
 
+/// The hash-consed graph being built: one node per distinct operation.
 #[derive(Default)]
-struct Graph {
+pub(super) struct Graph {
     nodes: Vec<Node>,
     index: HashMap<Node, NodeId>,
     atom_nodes: HashMap<AtomId, NodeId>,
@@ -85,7 +81,7 @@ struct Graph {
 }
 
 impl Graph {
-    fn node(&mut self, node: Node) -> NodeId {
+    pub(super) fn node(&mut self, node: Node) -> NodeId {
         if let Some(&id) = self.index.get(&node) {
             return id;
         }
@@ -109,11 +105,11 @@ impl Graph {
         }
     }
 
-    fn constant(&mut self, value: Rational) -> NodeId {
+    pub(super) fn constant(&mut self, value: Rational) -> NodeId {
         self.node(Node::Constant(value))
     }
 
-    fn neg(&mut self, a: NodeId) -> NodeId {
+    pub(super) fn neg(&mut self, a: NodeId) -> NodeId {
         if let Some(inner) = self.negated(a) {
             return inner;
         }
@@ -123,7 +119,7 @@ impl Graph {
         self.node(Node::Neg(a))
     }
 
-    fn add(&mut self, a: NodeId, b: NodeId) -> NodeId {
+    pub(super) fn add(&mut self, a: NodeId, b: NodeId) -> NodeId {
         if self.constant_of(a).is_some_and(Rational::is_zero) {
             return b;
         }
@@ -139,7 +135,7 @@ impl Graph {
         self.node(Node::Add(a.min(b), a.max(b)))
     }
 
-    fn sub(&mut self, a: NodeId, b: NodeId) -> NodeId {
+    pub(super) fn sub(&mut self, a: NodeId, b: NodeId) -> NodeId {
         if let Some(inner) = self.negated(b) {
             return self.add(a, inner);
         }
@@ -149,7 +145,7 @@ impl Graph {
         self.node(Node::Sub(a, b))
     }
 
-    fn mul(&mut self, a: NodeId, b: NodeId) -> NodeId {
+    pub(super) fn mul(&mut self, a: NodeId, b: NodeId) -> NodeId {
         for (x, y) in [(a, b), (b, a)] {
             match self.constant_of(x) {
                 Some(c) if c.is_one() => return y,
@@ -407,7 +403,7 @@ fn proportional(a: &[Term], b: &[Term]) -> Option<Rational> {
     (same && !ratio.is_overflow()).then_some(ratio)
 }
 
-/// The graph of a block's outputs, for `emit`.
+/// The graph of a block's outputs, ready to be printed by a back end.
 pub struct Optimised {
     /// Every node built (some unreachable from the outputs).
     pub nodes: Vec<Node>,
@@ -423,45 +419,8 @@ pub struct Optimised {
     pub choices: Vec<String>,
 }
 
-/// Builds the graph of an expansion's outputs — with quotients of square roots as one root
-/// where that is cheaper — shares the products' common factors and counts its operations.
-pub fn optimise(expansion: &Expansion) -> Optimised {
-    let mut atoms = expansion.atoms.clone();
-    let mut outputs: Vec<Vec<Polynomial>> = expansion.outputs.iter().map(|o| o.fields.clone()).collect();
-    let mut best = factored_graph(&atoms, &outputs);
-    let mut choices = Vec::new();
-    // Each root merged where the whole graph gets cheaper, greedily (a root is tried once,
-    // by its definition: merging renames the atoms that mention it).
-    let mut tried = std::collections::HashSet::new();
-    loop {
-        let next = roots::candidates(&atoms, &outputs).into_iter().find(|&r| tried.insert(atoms.definition(r).clone()));
-        let Some(root) = next else {
-            break;
-        };
-        let (merged_atoms, merged_outputs) = roots::merged(&atoms, &outputs, root);
-        let trial = factored_graph(&merged_atoms, &merged_outputs);
-        if trial.operations.cost() < best.operations.cost() {
-            choices.push(format!(
-                "a square root's quotients by others taken as one root each (√M/√N as √(M/N)): {} square roots instead of {}",
-                trial.operations.square_roots, best.operations.square_roots
-            ));
-            (best, atoms, outputs) = (trial, merged_atoms, merged_outputs);
-        }
-    }
-    let shared = products::shared_products(&best);
-    if shared.operations.cost() < best.operations.cost() {
-        choices.push(format!(
-            "products re-associated so that shared factors are multiplied once: {} multiplications instead of {}",
-            shared.operations.multiplications, best.operations.multiplications
-        ));
-        best = shared;
-    }
-    best.choices = choices;
-    best
-}
-
 /// The graph of a block's outputs, each polynomial factored.
-fn factored_graph(atoms: &Atoms, fields: &[Vec<Polynomial>]) -> Optimised {
+pub(super) fn factored_graph(atoms: &Atoms, fields: &[Vec<Polynomial>]) -> Optimised {
     let build = |reciprocal_by_root, refoldable| {
         let mut graph = Graph { reciprocal_by_root, refoldable, ..Graph::default() };
         let outputs: Vec<Vec<NodeId>> =
@@ -536,7 +495,7 @@ impl OperationCount {
 }
 
 /// The graph's reachable nodes, their uses and its operation count.
-fn counted((graph, outputs): (Graph, Vec<Vec<NodeId>>)) -> Optimised {
+pub(super) fn counted((graph, outputs): (Graph, Vec<Vec<NodeId>>)) -> Optimised {
     // Which nodes are reachable, and how often each is used.
     let mut uses = vec![0usize; graph.nodes.len()];
     let mut reachable = BTreeSet::new();
