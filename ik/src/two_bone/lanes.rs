@@ -654,7 +654,7 @@ pub(crate) mod tests {
             let jobs = common_jobs(64);
             let mut lanes = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];
             // Through the AVX lanes: the same as the portable ones (to rounding: FMA builds).
-            crate::batch::avx::solve_jobs_f32(&jobs, &mut lanes).unwrap().unwrap();
+            crate::two_bone::avx::solve_jobs_f32(&jobs, &mut lanes).unwrap().unwrap();
             let mut portable = lanes.clone();
             solve_jobs::<wide::f32x8, TwoBoneIk>(&jobs, &mut portable).unwrap();
             for (a, b) in lanes.iter().zip(&portable) {

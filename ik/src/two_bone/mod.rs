@@ -6,6 +6,8 @@
 
 use glam::{DMat4, DQuat, DVec3, DVec4, Mat4, Quat, Vec3, Vec3A, Vec4};
 
+#[cfg(target_arch = "x86_64")]
+mod avx;
 pub(crate) mod lanes;
 
 use self::lanes::{half_angle, mid_half_turn, BatchJob, QUICK_AXIS_SQUARED, QUICK_RATIO_FACTOR, QUICK_SIZE};
@@ -16,7 +18,7 @@ use crate::{Arm, DArm, DJointLimits, IkError, JointLimits};
 /// at run time), `wide`'s elsewhere.
 fn solve_many_f32<J: BatchJob<Scalar = f32>>(jobs: &[J], corrections: &mut [J::Correction]) -> Result<(), BatchError> {
     #[cfg(target_arch = "x86_64")]
-    if let Some(result) = crate::batch::avx::solve_jobs_f32(jobs, corrections) {
+    if let Some(result) = avx::solve_jobs_f32(jobs, corrections) {
         return result;
     }
     lanes::solve_jobs::<wide::f32x8, J>(jobs, corrections)
@@ -25,7 +27,7 @@ fn solve_many_f32<J: BatchJob<Scalar = f32>>(jobs: &[J], corrections: &mut [J::C
 /// The f64 jobs on the best lanes this CPU has.
 fn solve_many_f64<J: BatchJob<Scalar = f64>>(jobs: &[J], corrections: &mut [J::Correction]) -> Result<(), BatchError> {
     #[cfg(target_arch = "x86_64")]
-    if let Some(result) = crate::batch::avx::solve_jobs_f64(jobs, corrections) {
+    if let Some(result) = avx::solve_jobs_f64(jobs, corrections) {
         return result;
     }
     lanes::solve_jobs::<wide::f64x4, J>(jobs, corrections)

@@ -7,7 +7,6 @@ use glam::Vec3;
 use super::avx_lanes;
 use crate::batch::Lanes;
 use crate::sin_cos::{F32_COSINE, F32_REDUCTION, F32_SINE};
-use crate::two_bone::lanes::{BatchJob, Columns, TwoBoneLanes, QUADS};
 use crate::{Arm, ArmPose};
 
 avx_lanes!(
@@ -17,71 +16,6 @@ avx_lanes!(
     and_not: _mm256_andnot_ps, xor: _mm256_xor_ps, and: _mm256_and_ps, cmp: _mm256_cmp_ps, blend: _mm256_blendv_ps,
     max: _mm256_max_ps, min: _mm256_min_ps, mask: _mm256_movemask_ps, zero: _mm256_setzero_ps
 );
-
-impl TwoBoneLanes for F32x16 {
-    /// Each job's groups of four numbers are whole registers: transposed eight jobs at a time,
-    /// not stored lane by lane.
-    #[inline(always)]
-    fn gather_jobs<J: BatchJob<Scalar = f32>>(jobs: &[J]) -> Columns<Self> {
-        let jobs: &[J; 16] = jobs.try_into().expect("a chunk of 16");
-        // One function per group (a constant index), so that each is read from the job
-        // directly: in a loop, LLVM builds every job's whole array of groups.
-        const _: () = assert!(QUADS == 15);
-        [
-            gather_quad::<J, 0>(jobs),
-            gather_quad::<J, 1>(jobs),
-            gather_quad::<J, 2>(jobs),
-            gather_quad::<J, 3>(jobs),
-            gather_quad::<J, 4>(jobs),
-            gather_quad::<J, 5>(jobs),
-            gather_quad::<J, 6>(jobs),
-            gather_quad::<J, 7>(jobs),
-            gather_quad::<J, 8>(jobs),
-            gather_quad::<J, 9>(jobs),
-            gather_quad::<J, 10>(jobs),
-            gather_quad::<J, 11>(jobs),
-            gather_quad::<J, 12>(jobs),
-            gather_quad::<J, 13>(jobs),
-            gather_quad::<J, 14>(jobs),
-        ]
-    }
-
-    /// A correction's two quaternions are one register: the 8×8 transpose of `scatter`.
-    #[inline(always)]
-    fn scatter_corrections<J: BatchJob<Scalar = f32>>(
-        start: [Self; 4],
-        mid: [Self; 4],
-        reached: Self,
-        corrections: &mut [J::Correction],
-    ) {
-        if corrections.len() < 16 {
-            // The padded last chunk.
-            return crate::two_bone::lanes::scatter_corrections_through_memory::<Self, J>(
-                start,
-                mid,
-                reached,
-                corrections,
-            );
-        }
-        let corrections: &mut [J::Correction; 16] = corrections.try_into().expect("a chunk of 16");
-        // SAFETY: see the module documentation.
-        let reached = unsafe {
-            let half = _mm256_set1_ps(0.5);
-            [
-                _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(reached.0[0], half)),
-                _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(reached.0[1], half)),
-            ]
-        };
-        let (low, high) = corrections.split_at_mut(8);
-        for (half, corrections) in [low, high].into_iter().enumerate() {
-            let columns = [start[0], start[1], start[2], start[3], mid[0], mid[1], mid[2], mid[3]].map(|c| c.0[half]);
-            for (k, (out, row)) in corrections.iter_mut().zip(transpose_8x8(columns)).enumerate() {
-                let [start, mid]: [[f32; 4]; 2] = bytemuck::cast(row);
-                *out = J::correction(start, mid, reached[half] & (1 << k) != 0);
-            }
-        }
-    }
-}
 
 impl Lanes for F32x16 {
     type Arm = Arm;
@@ -161,7 +95,7 @@ impl Lanes for F32x16 {
 /// Eight columns of eight lanes into eight rows: lane k of every column into row k (unpack,
 /// shuffle, swap halves).
 #[inline(always)]
-fn transpose_8x8([r0, r1, r2, r3, r4, r5, r6, r7]: [__m256; 8]) -> [__m256; 8] {
+pub(crate) fn transpose_8x8([r0, r1, r2, r3, r4, r5, r6, r7]: [__m256; 8]) -> [__m256; 8] {
     // SAFETY: see the module documentation.
     unsafe {
         let (t0, t1) = (_mm256_unpacklo_ps(r0, r1), _mm256_unpackhi_ps(r0, r1));
@@ -186,35 +120,6 @@ fn transpose_8x8([r0, r1, r2, r3, r4, r5, r6, r7]: [__m256; 8]) -> [__m256; 8] {
             _mm256_permute2f128_ps::<0x31>(s1, s5),
             _mm256_permute2f128_ps::<0x31>(s2, s6),
             _mm256_permute2f128_ps::<0x31>(s3, s7),
-        ]
-    }
-}
-
-/// Group `Q` of sixteen jobs' [`BatchJob::quads`] as four columns. (No closures: a closure is
-/// compiled without AVX enabled, and the intrinsics in it would be calls.)
-#[inline(always)]
-fn gather_quad<J: BatchJob<Scalar = f32>, const Q: usize>(jobs: &[J; 16]) -> [F32x16; 4] {
-    let quad = |i: usize| -> __m128 { bytemuck::cast(jobs[i].quads()[Q]) };
-    let low = transpose_quads([quad(0), quad(1), quad(2), quad(3)], [quad(4), quad(5), quad(6), quad(7)]);
-    let high = transpose_quads([quad(8), quad(9), quad(10), quad(11)], [quad(12), quad(13), quad(14), quad(15)]);
-    [F32x16([low[0], high[0]]), F32x16([low[1], high[1]]), F32x16([low[2], high[2]]), F32x16([low[3], high[3]])]
-}
-
-/// Four groups of four numbers (lanes 0–3) and four more (lanes 4–7) into their four columns
-/// of eight: each pair in one register, then a 4×4 transpose in each half (unpack, shuffle).
-#[inline(always)]
-fn transpose_quads(low: [__m128; 4], high: [__m128; 4]) -> [__m256; 4] {
-    // SAFETY: see the module documentation.
-    unsafe {
-        let pair = |i: usize| _mm256_insertf128_ps::<1>(_mm256_castps128_ps256(low[i]), high[i]);
-        let (r0, r1, r2, r3) = (pair(0), pair(1), pair(2), pair(3));
-        let (t0, t1) = (_mm256_unpacklo_ps(r0, r1), _mm256_unpackhi_ps(r0, r1)); // x0 x1 y0 y1, z0 z1 w0 w1
-        let (t2, t3) = (_mm256_unpacklo_ps(r2, r3), _mm256_unpackhi_ps(r2, r3)); // x2 x3 y2 y3, z2 z3 w2 w3
-        [
-            _mm256_shuffle_ps::<0x44>(t0, t2),
-            _mm256_shuffle_ps::<0xEE>(t0, t2),
-            _mm256_shuffle_ps::<0x44>(t1, t3),
-            _mm256_shuffle_ps::<0xEE>(t1, t3),
         ]
     }
 }

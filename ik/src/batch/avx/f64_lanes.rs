@@ -7,7 +7,6 @@ use glam::DVec3;
 use super::avx_lanes;
 use crate::batch::Lanes;
 use crate::sin_cos::{F64_COSINE, F64_REDUCTION, F64_SINE};
-use crate::two_bone::lanes::TwoBoneLanes;
 use crate::{DArm, DArmPose};
 
 avx_lanes!(
@@ -17,8 +16,6 @@ avx_lanes!(
     and_not: _mm256_andnot_pd, xor: _mm256_xor_pd, and: _mm256_and_pd, cmp: _mm256_cmp_pd, blend: _mm256_blendv_pd,
     max: _mm256_max_pd, min: _mm256_min_pd, mask: _mm256_movemask_pd, zero: _mm256_setzero_pd
 );
-
-impl TwoBoneLanes for F64x8 {}
 
 impl Lanes for F64x8 {
     type Arm = DArm;

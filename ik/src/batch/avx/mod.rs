@@ -2,19 +2,20 @@
 //! (detected at run time).
 //!
 //! `wide` chooses its implementation when it is compiled, so a default x86-64 build gets
-//! `f32x8` as two SSE registers, whatever the CPU: 118 instructions per target for the f32
-//! kernel, against 40 here. The batch (checks, chunk loop, kernel) is compiled a second time
+//! `f32x8` as two SSE registers, whatever the CPU: about three times the instructions per
+//! target of these lanes. The batch (checks, chunk loop, kernel) is compiled a second time
 //! with AVX2 enabled, on a lane type of AVX intrinsics. Two registers rather than one: two
 //! independent chains per operation, so the out-of-order core overlaps the kernel's long
 //! dependency chain (square roots and divisions) of one register with the other's (measured
-//! with the `min_time` example, f32: 7.5 → 5.5 ns per target).
+//! faster with the `min_time` example).
 //!
 //! CPUs with AVX-512VL run a third compilation of the same 256-bit code, with it enabled as
 //! well, for its 32 registers (see [`Level`]).
 //!
 //! Safety: every [`F32x16`](f32_lanes) and [`F64x8`](f64_lanes) operation executes AVX or
-//! AVX2 instructions. The types are private to these modules, and their values exist only
-//! inside the `*_avx2` and `*_avx512vl` functions, which the functions here enter only after
+//! AVX2 instructions. The types are crate-private, and their values exist only inside the
+//! `*_avx2` and `*_avx512vl` functions (here, and the two-bone jobs' in `two_bone/avx.rs`),
+//! which are entered only after
 //! `is_x86_feature_detected!("avx2")` (and, for the second, `"avx512f"` and `"avx512vl"`;
 //! the tests, after the same checks). That is the argument of each `unsafe` block here and in
 //! the lane modules.
@@ -23,11 +24,10 @@
 use glam::{DVec3, Vec3};
 
 use super::{BatchArm, BatchError, Checks, Lanes, PoseOf, ScalarOf, Vec3Of};
-use crate::two_bone::lanes::{solve_jobs, BatchJob, TwoBoneLanes};
 use crate::{Arm, ArmPose, DArm, DArmPose};
 
-mod f32_lanes;
-mod f64_lanes;
+pub(crate) mod f32_lanes;
+pub(crate) mod f64_lanes;
 
 /// The f32 batch on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
 pub(in crate::batch) fn solve_batch_f32(
@@ -61,13 +61,13 @@ pub(in crate::batch) fn solve_batch_f64(
 /// a padded last chunk's arrays are made out of line, only for such a chunk (benches/README.md
 /// has the measurements).
 #[derive(Clone, Copy, PartialEq)]
-enum Level {
+pub(crate) enum Level {
     Avx512Vl,
     Avx2,
 }
 
 /// The best [`Level`] this CPU runs, `None` without AVX2 (`std` caches the detection).
-fn level() -> Option<Level> {
+pub(crate) fn level() -> Option<Level> {
     if !std::is_x86_feature_detected!("avx2") {
         None
     } else if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl") {
@@ -100,62 +100,6 @@ fn solve_batch_best<L: Lanes>(
         Level::Avx2 => unsafe { solve_chunks_avx2::<L>(arm, targets, swivels, poses) },
     }
     Some(Ok(()))
-}
-
-/// The f32 two-bone jobs on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
-pub(crate) fn solve_jobs_f32<J: BatchJob<Scalar = f32>>(
-    jobs: &[J],
-    corrections: &mut [J::Correction],
-) -> Option<Result<(), BatchError>> {
-    solve_jobs_best::<f32_lanes::F32x16, J>(jobs, corrections)
-}
-
-/// The f64 two-bone jobs on AVX lanes, or `None` (nothing written) on a CPU without AVX2.
-pub(crate) fn solve_jobs_f64<J: BatchJob<Scalar = f64>>(
-    jobs: &[J],
-    corrections: &mut [J::Correction],
-) -> Option<Result<(), BatchError>> {
-    solve_jobs_best::<f64_lanes::F64x8, J>(jobs, corrections)
-}
-
-/// The two-bone jobs on lanes `L` by the best compilation this CPU runs (see [`Level`]), or
-/// `None` without AVX2.
-fn solve_jobs_best<L: TwoBoneLanes, J: BatchJob<Scalar = ScalarOf<L>>>(
-    jobs: &[J],
-    corrections: &mut [J::Correction],
-) -> Option<Result<(), BatchError>> {
-    Some(match level()? {
-        // SAFETY: the CPU has AVX2, AVX-512F and AVX-512VL (`level`).
-        Level::Avx512Vl => unsafe { solve_jobs_avx512vl::<L, J>(jobs, corrections) },
-        // SAFETY: the CPU has AVX2 (`level`).
-        Level::Avx2 => unsafe { solve_jobs_avx2::<L, J>(jobs, corrections) },
-    })
-}
-
-/// The two-bone jobs (their checks too) compiled with AVX2 enabled.
-///
-/// # Safety
-///
-/// The CPU must have AVX2.
-#[target_feature(enable = "avx2")]
-unsafe fn solve_jobs_avx2<L: TwoBoneLanes, J: BatchJob<Scalar = ScalarOf<L>>>(
-    jobs: &[J],
-    corrections: &mut [J::Correction],
-) -> Result<(), BatchError> {
-    solve_jobs::<L, J>(jobs, corrections)
-}
-
-/// [`solve_jobs_avx2`] compiled with AVX-512VL as well (see [`Level`]).
-///
-/// # Safety
-///
-/// The CPU must have AVX2, AVX-512F and AVX-512VL.
-#[target_feature(enable = "avx2,avx512f,avx512vl")]
-unsafe fn solve_jobs_avx512vl<L: TwoBoneLanes, J: BatchJob<Scalar = ScalarOf<L>>>(
-    jobs: &[J],
-    corrections: &mut [J::Correction],
-) -> Result<(), BatchError> {
-    solve_jobs::<L, J>(jobs, corrections)
 }
 
 /// The batch's checks compiled with AVX2 enabled.
@@ -245,7 +189,7 @@ macro_rules! avx_lanes {
     ) => {
         $(#[$doc])*
         #[derive(Clone, Copy)]
-        pub(super) struct $Lanes(pub(super) [$register; 2]);
+        pub(crate) struct $Lanes(pub(crate) [$register; 2]);
 
         impl $Lanes {
             #[inline(always)]
@@ -356,14 +300,12 @@ macro_rules! avx_lanes {
 pub(crate) use avx_lanes;
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
-    use crate::two_bone::lanes::tests::{common_jobs, common_jobs_f64};
-    use crate::{DTwoBoneCorrection, TwoBoneCorrection};
     use glam::{DVec3, Vec3};
 
     /// Whether this CPU runs both compilations (else the test says so and passes).
-    fn both_compilations() -> bool {
+    pub(crate) fn both_compilations() -> bool {
         let both = level() == Some(Level::Avx512Vl);
         if !both {
             eprintln!("skipped: the CPU lacks AVX2, AVX-512F or AVX-512VL");
@@ -423,39 +365,5 @@ mod tests {
         let error = solve_batch_best::<f32_lanes::F32x16>(&arm, &targets, &swivels, &mut poses, Checks::Needed);
         assert_eq!(error.unwrap().unwrap_err().index, 999);
         assert!(poses.iter().all(|p| *p == unset));
-    }
-
-    /// Both compilations of the two-bone jobs on lanes `L` give the same corrections.
-    fn job_compilations_agree<L: TwoBoneLanes, J: BatchJob<Scalar = ScalarOf<L>>>(jobs: &[J], unset: J::Correction)
-    where
-        J::Correction: PartialEq + core::fmt::Debug,
-    {
-        let (mut avx2, mut avx512vl) = (vec![unset; jobs.len()], vec![unset; jobs.len()]);
-        // SAFETY: the CPU has the features (`both_compilations`, before every call).
-        unsafe {
-            solve_jobs_avx2::<L, J>(jobs, &mut avx2).unwrap();
-            solve_jobs_avx512vl::<L, J>(jobs, &mut avx512vl).unwrap();
-        }
-        assert!(avx2 == avx512vl && avx2.iter().all(|c| *c != unset));
-    }
-
-    /// The same for the two-bone jobs.
-    #[test]
-    fn the_two_bone_compilations_agree() {
-        if !both_compilations() {
-            return;
-        }
-        let unset = TwoBoneCorrection {
-            start: glam::Quat::from_xyzw(9.0, 9.0, 9.0, 9.0),
-            mid: glam::Quat::IDENTITY,
-            reached: false,
-        };
-        job_compilations_agree::<f32_lanes::F32x16, _>(&common_jobs(67), unset);
-        let unset = DTwoBoneCorrection {
-            start: glam::DQuat::from_xyzw(9.0, 9.0, 9.0, 9.0),
-            mid: glam::DQuat::IDENTITY,
-            reached: false,
-        };
-        job_compilations_agree::<f64_lanes::F64x8, _>(&common_jobs_f64(67), unset);
     }
 }
