@@ -139,9 +139,9 @@ fn cosine_condition(a: f64, b: f64, c: f64) -> SwivelRanges {
 /// A cone the upper arm's direction must stay in, in the shoulder's frame (the frame of the
 /// targets). `ik::Cone` is the `f32` one, `ik::DCone` the `f64` one.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Cone<T: Real> {
+pub struct Cone<V, T> {
     /// The cone's axis (any non-zero length).
-    pub axis: T::Vec3,
+    pub axis: V,
     /// Its half opening angle, radians in [0, π].
     pub half_angle: T,
 }
@@ -164,11 +164,11 @@ pub struct Cone<T: Real> {
 /// # Ok::<(), ik::IkError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct JointLimits<T: Real> {
+pub struct JointLimits<V, T> {
     /// The elbow's bend range `(min, max)` within [0, π] (0: straight).
     pub elbow: (T, T),
     /// The cone the upper arm must stay in, if any.
-    pub shoulder_cone: Option<Cone<T>>,
+    pub shoulder_cone: Option<Cone<V, T>>,
     /// The range `(min, max)` within [−π, π] of the shoulder's twist about the upper arm: the
     /// twist of the swing–twist split of the shoulder rotation about the rest direction of the
     /// upper arm (`+Z`), if limited.
@@ -178,14 +178,14 @@ pub struct JointLimits<T: Real> {
 /// A pose solved within joint limits, and the swivel it was solved with. `ik::LimitedPose` is
 /// the `f32` one, `ik::DLimitedPose` the `f64` one.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LimitedPose<T: Real> {
+pub struct LimitedPose<Q, T> {
     /// The pose.
-    pub pose: ArmPose<T>,
+    pub pose: ArmPose<Q>,
     /// The swivel used: the one asked for where it is feasible, else the closest feasible one.
     pub swivel: T,
 }
 
-impl<T: Real> JointLimits<T> {
+impl<T: Real> JointLimits<T::Vec3, T> {
     fn validate(&self) -> Result<(), IkError> {
         let (zero, pi) = (T::from_f64(0.0), T::from_f64(PI));
         let within = |x: T, lo: T, hi: T| x.is_finite() && lo <= x && x <= hi;
@@ -219,7 +219,7 @@ impl<T: Real> Arm<T> {
     /// cone's and the twist's arcs, each in closed form.
     ///
     /// Errors: those of [`Self::solve`] for the target, and [`IkError::InvalidLimits`].
-    pub fn feasible_swivels(&self, pw: T::Vec3, limits: &JointLimits<T>) -> Result<SwivelRanges, IkError> {
+    pub fn feasible_swivels(&self, pw: T::Vec3, limits: &JointLimits<T::Vec3, T>) -> Result<SwivelRanges, IkError> {
         limits.validate()?;
         // The configuration at swivel 0; every other is it turned about the target line.
         let zero = self.solve(pw, T::from_f64(0.0))?;
@@ -257,7 +257,12 @@ impl<T: Real> Arm<T> {
     /// swivel is feasible — the elbow's bend at this distance is outside its range (see
     /// [`Self::solve_limited_clamped`]) or the shoulder limits exclude every swivel;
     /// [`IkError::InvalidLimits`].
-    pub fn solve_limited(&self, pw: T::Vec3, swivel: T, limits: &JointLimits<T>) -> Result<LimitedPose<T>, IkError> {
+    pub fn solve_limited(
+        &self,
+        pw: T::Vec3,
+        swivel: T,
+        limits: &JointLimits<T::Vec3, T>,
+    ) -> Result<LimitedPose<T::Quat, T>, IkError> {
         if !swivel.is_finite() {
             return Err(IkError::NonFinite);
         }
@@ -273,8 +278,8 @@ impl<T: Real> Arm<T> {
         &self,
         pw: T::Vec3,
         swivel: T,
-        limits: &JointLimits<T>,
-    ) -> Result<LimitedPose<T>, IkError> {
+        limits: &JointLimits<T::Vec3, T>,
+    ) -> Result<LimitedPose<T::Quat, T>, IkError> {
         limits.validate()?;
         let [x, y, z]: [T; 3] = pw.into();
         if ![x, y, z].iter().all(|c| c.is_finite()) || !swivel.is_finite() {

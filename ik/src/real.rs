@@ -8,7 +8,9 @@ use core::fmt::{Debug, Display};
 use core::ops::{Add, Mul, Neg, Sub};
 
 use cga_core::Scalar;
-use glam::{DQuat, DVec3, Quat, Vec3};
+use glam::{DMat4, DQuat, DVec3, DVec4, Mat4, Quat, Vec3, Vec3A, Vec4};
+
+use crate::glue::{Matrix4, Quaternion, Vector3, Vector4};
 
 mod sealed {
     /// Only `f32` and `f64` are [`super::Real`].
@@ -41,7 +43,8 @@ pub trait Real: sealed::Sealed + Scalar + PartialOrd + Default + Into<f64> + Dis
         + Into<[Self; 3]>
         + Add<Output = Self::Vec3>
         + Sub<Output = Self::Vec3>
-        + Mul<Self, Output = Self::Vec3>;
+        + Mul<Self, Output = Self::Vec3>
+        + Vector3<Self>;
     /// `glam::Quat` for `f32`, `glam::DQuat` for `f64`.
     type Quat: Copy
         + Debug
@@ -51,7 +54,17 @@ pub trait Real: sealed::Sealed + Scalar + PartialOrd + Default + Into<f64> + Dis
         + Into<[Self; 4]>
         + Mul<Output = Self::Quat>
         + Mul<Self::Vec3, Output = Self::Vec3>
-        + Neg<Output = Self::Quat>;
+        + Neg<Output = Self::Quat>
+        + Quaternion<Self, Self::Vec3, Self::Vec3A, Self::Vec4>;
+    /// `glam::Mat4` for `f32`, `glam::DMat4` for `f64`.
+    type Mat4: Copy + Debug + PartialEq + Send + Sync + Matrix4<Self, Self::Vec4, Self::Vec3>;
+    /// The 3-vector the solvers compute in: `glam::Vec3A` (SIMD) for `f32`, `glam::DVec3` for
+    /// `f64`.
+    #[doc(hidden)]
+    type Vec3A: Vector3<Self> + From<Self::Vec3> + Into<Self::Vec3>;
+    /// `glam::Vec4` for `f32`, `glam::DVec4` for `f64`.
+    #[doc(hidden)]
+    type Vec4: Vector4<Self, Self::Vec3A>;
 
     /// The crate root's name of the arm of this precision, `"Arm"` or `"DArm"`.
     #[doc(hidden)]
@@ -72,6 +85,13 @@ pub trait Real: sealed::Sealed + Scalar + PartialOrd + Default + Into<f64> + Dis
     /// crate's polynomials (beyond it, the standard library's).
     #[doc(hidden)]
     const SIN_COS_LIMIT: Self;
+    /// The two-bone job's distances below this fraction of the chain's length count as 0.
+    #[doc(hidden)]
+    const TINY: Self;
+    /// A direction whose component across the two-bone job's target line is below this
+    /// fraction of its length counts as along the line.
+    #[doc(hidden)]
+    const PARALLEL: Self;
     /// The smallest positive normal number.
     #[doc(hidden)]
     const MIN_POSITIVE: Self;
@@ -115,20 +135,41 @@ pub trait Real: sealed::Sealed + Scalar + PartialOrd + Default + Into<f64> + Dis
     /// glam's `Quat::is_finite`.
     #[doc(hidden)]
     fn is_finite_quat(q: Self::Quat) -> bool;
+    /// The standard library's `clamp`.
+    #[doc(hidden)]
+    fn clamp(self, min: Self, max: Self) -> Self;
+    /// The standard library's `powi`.
+    #[doc(hidden)]
+    fn powi(self, n: i32) -> Self;
+    /// The standard library's `sin_cos`.
+    #[doc(hidden)]
+    fn sin_cos(self) -> (Self, Self);
+    /// The standard library's `copysign`.
+    #[doc(hidden)]
+    fn copysign(self, sign: Self) -> Self;
+    /// A two-bone job's numbers in groups of four (a cast: the job is `Pod`).
+    #[doc(hidden)]
+    fn two_bone_quads(job: &crate::generic::TwoBoneIk<Self::Mat4, Self::Vec3, Self>) -> &[[Self; 4]; 15];
 }
 
 macro_rules! real {
-    ($t:ident, $Vec3:ident, $Quat:ident, $arm:literal, tolerance: $tolerance:expr, zero_wrist: $zero_wrist:expr,
-        axis: $axis:expr, min_ratio: $min_ratio:expr, sin_cos: $sin_cos:path, sin_cos_limit: $sin_cos_limit:expr) => {
+    ($t:ident, $Vec3:ident, $Quat:ident, $Mat4:ident, $Vec3A:ident, $Vec4:ident, $arm:literal,
+        tolerance: $tolerance:expr, zero_wrist: $zero_wrist:expr, axis: $axis:expr, min_ratio: $min_ratio:expr,
+        tiny: $tiny:expr, parallel: $parallel:expr, sin_cos: $sin_cos:path, sin_cos_limit: $sin_cos_limit:expr) => {
         impl Real for $t {
             type Vec3 = $Vec3;
             type Quat = $Quat;
+            type Mat4 = $Mat4;
+            type Vec3A = $Vec3A;
+            type Vec4 = $Vec4;
             const ARM: &'static str = $arm;
             const TOLERANCE: $t = $tolerance;
             const ZERO_WRIST: $t = $zero_wrist;
             const AXIS: $t = $axis;
             const MIN_RATIO: $t = $min_ratio;
             const SIN_COS_LIMIT: $t = $sin_cos_limit;
+            const TINY: $t = $tiny;
+            const PARALLEL: $t = $parallel;
             const MIN_POSITIVE: $t = <$t>::MIN_POSITIVE;
             const MAX: $t = <$t>::MAX;
             #[inline(always)]
@@ -183,12 +224,35 @@ macro_rules! real {
             fn is_finite_quat(q: $Quat) -> bool {
                 q.is_finite()
             }
+            #[inline(always)]
+            fn clamp(self, min: $t, max: $t) -> $t {
+                <$t>::clamp(self, min, max)
+            }
+            #[inline(always)]
+            fn powi(self, n: i32) -> $t {
+                <$t>::powi(self, n)
+            }
+            #[inline(always)]
+            fn sin_cos(self) -> ($t, $t) {
+                <$t>::sin_cos(self)
+            }
+            #[inline(always)]
+            fn copysign(self, sign: $t) -> $t {
+                <$t>::copysign(self, sign)
+            }
+            #[inline(always)]
+            fn two_bone_quads(job: &crate::generic::TwoBoneIk<$Mat4, $Vec3, $t>) -> &[[$t; 4]; 15] {
+                bytemuck::cast_ref(job)
+            }
         }
     };
 }
 
 // The two precisions' constants and glam types: the one place where f32 and f64 differ.
-real!(f32, Vec3, Quat, "Arm", tolerance: 16.0 * f32::EPSILON, zero_wrist: 1e-7, axis: 1e-12,
-    min_ratio: 1e-4, sin_cos: crate::sin_cos::sin_cos_f32, sin_cos_limit: crate::sin_cos::F32_LIMIT);
-real!(f64, DVec3, DQuat, "DArm", tolerance: 16.0 * f64::EPSILON, zero_wrist: 1e-13, axis: 1e-30,
-    min_ratio: 1e-10, sin_cos: crate::sin_cos::sin_cos_f64, sin_cos_limit: crate::sin_cos::F64_LIMIT);
+// (The solvers compute `f32` in `Vec3A`, glam's SIMD 3-vector, and `f64` in `DVec3`.)
+real!(f32, Vec3, Quat, Mat4, Vec3A, Vec4, "Arm", tolerance: 16.0 * f32::EPSILON, zero_wrist: 1e-7, axis: 1e-12,
+    min_ratio: 1e-4, tiny: 1e-6, parallel: 1e-4, sin_cos: crate::sin_cos::sin_cos_f32,
+    sin_cos_limit: crate::sin_cos::F32_LIMIT);
+real!(f64, DVec3, DQuat, DMat4, DVec3, DVec4, "DArm", tolerance: 16.0 * f64::EPSILON, zero_wrist: 1e-13,
+    axis: 1e-30, min_ratio: 1e-10, tiny: 1e-12, parallel: 1e-9, sin_cos: crate::sin_cos::sin_cos_f64,
+    sin_cos_limit: crate::sin_cos::F64_LIMIT);

@@ -50,11 +50,11 @@ impl<T: Real> core::fmt::Debug for Arm<T> {
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C)]
-pub struct ArmPose<T: Real> {
+pub struct ArmPose<Q> {
     /// The shoulder's rotation (unit up to rounding, `w ≥ 0`).
-    pub shoulder: T::Quat,
+    pub shoulder: Q,
     /// The elbow's rotation about the upper arm's local `+X` (unit up to rounding, `w ≥ 0`).
-    pub elbow: T::Quat,
+    pub elbow: Q,
 }
 
 /// A full 7-DOF pose: shoulder (3), elbow (1) and wrist (3), from [`Arm::solve_hand`].
@@ -71,13 +71,13 @@ pub struct ArmPose<T: Real> {
 /// # Ok::<(), ik::IkError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ArmPose7<T: Real> {
+pub struct ArmPose7<Q> {
     /// The shoulder's rotation (unit, `w ≥ 0`).
-    pub shoulder: T::Quat,
+    pub shoulder: Q,
     /// The elbow's rotation about local `+X` (unit, `w ≥ 0`).
-    pub elbow: T::Quat,
+    pub elbow: Q,
     /// The wrist's rotation relative to the forearm (unit, `w ≥ 0`).
-    pub wrist: T::Quat,
+    pub wrist: Q,
 }
 
 /// `ArmPose` is `Pod`, as its derive would make it, for both precisions: bytemuck's derive
@@ -87,19 +87,19 @@ pub struct ArmPose7<T: Real> {
 mod pod {
     use super::ArmPose;
 
-    const _: () = assert!(core::mem::size_of::<ArmPose<f32>>() == 8 * 4);
-    const _: () = assert!(core::mem::size_of::<ArmPose<f64>>() == 8 * 8);
+    const _: () = assert!(core::mem::size_of::<ArmPose<glam::Quat>>() == 8 * 4);
+    const _: () = assert!(core::mem::size_of::<ArmPose<glam::DQuat>>() == 8 * 8);
 
     // SAFETY: `#[repr(C)]` with two fields of one `Pod` type (glam's quaternions, four floats
     // with no padding), so no padding (the sizes are asserted above) and every bit pattern
     // valid; all zeros is a valid value.
-    unsafe impl bytemuck::Zeroable for ArmPose<f32> {}
+    unsafe impl bytemuck::Zeroable for ArmPose<glam::Quat> {}
     // SAFETY: as above.
-    unsafe impl bytemuck::Pod for ArmPose<f32> {}
+    unsafe impl bytemuck::Pod for ArmPose<glam::Quat> {}
     // SAFETY: as above.
-    unsafe impl bytemuck::Zeroable for ArmPose<f64> {}
+    unsafe impl bytemuck::Zeroable for ArmPose<glam::DQuat> {}
     // SAFETY: as above.
-    unsafe impl bytemuck::Pod for ArmPose<f64> {}
+    unsafe impl bytemuck::Pod for ArmPose<glam::DQuat> {}
 }
 
 /// A unit quaternion with `w ≥ 0` (the same rotation).
@@ -115,7 +115,7 @@ fn canonical<T: Real>(q: T::Quat) -> T::Quat {
 
 /// A pose from the solve's quaternions.
 #[inline(always)]
-fn pose_of<T: Real>((shoulder, elbow): Quaternions<T>) -> ArmPose<T> {
+fn pose_of<T: Real>((shoulder, elbow): Quaternions<T>) -> ArmPose<T::Quat> {
     ArmPose { shoulder: T::quat(shoulder), elbow: T::quat(elbow) }
 }
 
@@ -218,7 +218,7 @@ impl<T: Real> Arm<T> {
     /// # Ok::<(), ik::IkError>(())
     /// ```
     #[inline]
-    pub fn solve(&self, pw: T::Vec3, swivel: T) -> Result<ArmPose<T>, IkError> {
+    pub fn solve(&self, pw: T::Vec3, swivel: T) -> Result<ArmPose<T::Quat>, IkError> {
         if self.certainly_valid(pw, swivel) {
             return Ok(pose_of(self.arm.solve_certainly_valid(pw.into(), swivel)));
         }
@@ -230,7 +230,7 @@ impl<T: Real> Arm<T> {
     /// holds the quick test and the kernel only).
     #[cold]
     #[inline(never)]
-    fn solve_checked(&self, pw: T::Vec3, swivel: T) -> Result<ArmPose<T>, IkError> {
+    fn solve_checked(&self, pw: T::Vec3, swivel: T) -> Result<ArmPose<T::Quat>, IkError> {
         self.check(pw, swivel)?;
         Ok(self.solve_reachable(pw, swivel))
     }
@@ -253,7 +253,7 @@ impl<T: Real> Arm<T> {
     /// assert!(wrist.abs_diff_eq(V::new(2.7, 0.0, 0.0), 1e-5));
     /// # Ok::<(), ik::IkError>(())
     /// ```
-    pub fn solve_clamped(&self, pw: T::Vec3, swivel: T) -> Result<ArmPose<T>, IkError> {
+    pub fn solve_clamped(&self, pw: T::Vec3, swivel: T) -> Result<ArmPose<T::Quat>, IkError> {
         if !swivel.is_finite() {
             return Err(IkError::NonFinite);
         }
@@ -263,14 +263,14 @@ impl<T: Real> Arm<T> {
     /// The solver proper, for a finite target within the (tolerant) shell. Inline, so that a
     /// caller's loop holds the straight-line kernel (as glam's methods are).
     #[inline]
-    pub(crate) fn solve_reachable(&self, pw: T::Vec3, swivel: T) -> ArmPose<T> {
+    pub(crate) fn solve_reachable(&self, pw: T::Vec3, swivel: T) -> ArmPose<T::Quat> {
         pose_of(self.arm.solve_reachable(pw.into(), swivel))
     }
 
     /// The solve for the target `distance · n` (`n` unit, the distance within the tolerant
     /// shell) with the swivel's sine and cosine, without recomputing any of them.
     #[inline(always)]
-    pub(crate) fn solve_along(&self, distance: T, n: T::Vec3, sin_cos: (T, T)) -> ArmPose<T> {
+    pub(crate) fn solve_along(&self, distance: T, n: T::Vec3, sin_cos: (T, T)) -> ArmPose<T::Quat> {
         pose_of(self.arm.solve_along(distance, n.into(), sin_cos))
     }
 
@@ -338,7 +338,7 @@ impl<T: Real> Arm<T> {
     /// }
     /// # Ok::<(), ik::IkError>(())
     /// ```
-    pub fn solve_near(&self, pw: T::Vec3, previous: &ArmPose<T>) -> Result<ArmPose<T>, IkError> {
+    pub fn solve_near(&self, pw: T::Vec3, previous: &ArmPose<T::Quat>) -> Result<ArmPose<T::Quat>, IkError> {
         let (elbow, _) = self.forward(previous);
         let one = T::from_f64(1.0);
         let axis = T::try_normalize(pw).unwrap_or(self::axis(2, one));
@@ -364,7 +364,7 @@ impl<T: Real> Arm<T> {
     /// assert!(elbow.abs_diff_eq(V::Z, 1e-6) && wrist.abs_diff_eq(V::new(0.0, -2.0, 1.0), 1e-6));
     /// # Ok::<(), ik::IkError>(())
     /// ```
-    pub fn forward(&self, pose: &ArmPose<T>) -> (T::Vec3, T::Vec3) {
+    pub fn forward(&self, pose: &ArmPose<T::Quat>) -> (T::Vec3, T::Vec3) {
         let elbow = pose.shoulder * axis(2, self.arm.l1);
         let wrist = elbow + (pose.shoulder * pose.elbow) * axis(2, self.arm.l2);
         (elbow, wrist)
@@ -384,7 +384,7 @@ impl<T: Real> Arm<T> {
     /// assert!(total.abs_diff_eq(hand, 1e-5) || total.abs_diff_eq(-hand, 1e-5));
     /// # Ok::<(), ik::IkError>(())
     /// ```
-    pub fn solve_hand(&self, hand_pos: T::Vec3, hand_rot: T::Quat, swivel: T) -> Result<ArmPose7<T>, IkError> {
+    pub fn solve_hand(&self, hand_pos: T::Vec3, hand_rot: T::Quat, swivel: T) -> Result<ArmPose7<T::Quat>, IkError> {
         if !T::is_finite_quat(hand_rot) {
             return Err(IkError::NonFinite);
         }
@@ -409,7 +409,7 @@ impl<T: Real> Arm<T> {
 /// assert!(pose.elbow.w >= 0.0);
 /// # Ok::<(), ik::IkError>(())
 /// ```
-pub fn solve(pw: glam::Vec3, swivel: f32, l1: f32, l2: f32) -> Result<ArmPose<f32>, IkError> {
+pub fn solve(pw: glam::Vec3, swivel: f32, l1: f32, l2: f32) -> Result<ArmPose<glam::Quat>, IkError> {
     Arm::new(l1, l2)?.solve(pw, swivel)
 }
 
@@ -420,7 +420,7 @@ pub fn solve(pw: glam::Vec3, swivel: f32, l1: f32, l2: f32) -> Result<ArmPose<f3
 /// assert!(pose.shoulder.is_normalized() && pose.elbow.w >= 0.0);
 /// # Ok::<(), ik::IkError>(())
 /// ```
-pub fn dsolve(pw: glam::DVec3, swivel: f64, l1: f64, l2: f64) -> Result<ArmPose<f64>, IkError> {
+pub fn dsolve(pw: glam::DVec3, swivel: f64, l1: f64, l2: f64) -> Result<ArmPose<glam::DQuat>, IkError> {
     Arm::new(l1, l2)?.solve(pw, swivel)
 }
 
@@ -433,6 +433,6 @@ pub fn dsolve(pw: glam::DVec3, swivel: f64, l1: f64, l2: f64) -> Result<ArmPose<
 /// # Ok::<(), ik::IkError>(())
 /// ```
 #[deprecated(since = "0.1.0", note = "renamed `ik::dsolve`, as glam names its f64 twins")]
-pub fn solve_f64(pw: glam::DVec3, swivel: f64, l1: f64, l2: f64) -> Result<ArmPose<f64>, IkError> {
+pub fn solve_f64(pw: glam::DVec3, swivel: f64, l1: f64, l2: f64) -> Result<ArmPose<glam::DQuat>, IkError> {
     dsolve(pw, swivel, l1, l2)
 }

@@ -66,7 +66,7 @@ pub(crate) trait BatchArm {
 impl<T: Real> BatchArm for Arm<T> {
     type Scalar = T;
     type Vec3 = T::Vec3;
-    type Pose = ArmPose<T>;
+    type Pose = ArmPose<T::Quat>;
     #[inline(always)]
     fn certainly_valid(&self, pw: T::Vec3, swivel: T) -> bool {
         Arm::certainly_valid(self, pw, swivel)
@@ -83,10 +83,10 @@ impl<T: Real> BatchArm for Arm<T> {
         axis(0, T::from_f64(0.5) * (min + max))
     }
     #[inline]
-    fn solve_reachable(&self, pw: T::Vec3, swivel: T) -> ArmPose<T> {
+    fn solve_reachable(&self, pw: T::Vec3, swivel: T) -> ArmPose<T::Quat> {
         Arm::solve_reachable(self, pw, swivel)
     }
-    fn unset() -> ArmPose<T> {
+    fn unset() -> ArmPose<T::Quat> {
         let identity = T::quat([0.0, 0.0, 0.0, 1.0].map(T::from_f64));
         ArmPose { shoulder: identity, elbow: identity }
     }
@@ -109,7 +109,7 @@ pub trait BestLanes: Real {
         arm: &Arm<Self>,
         targets: &[Self::Vec3],
         swivels: &[Self],
-        poses: &mut [ArmPose<Self>],
+        poses: &mut [ArmPose<Self::Quat>],
         checks: Checks,
     ) -> Result<(), BatchError>;
 }
@@ -119,7 +119,7 @@ impl BestLanes for f32 {
         arm: &Arm<f32>,
         targets: &[Vec3],
         swivels: &[f32],
-        poses: &mut [ArmPose<f32>],
+        poses: &mut [ArmPose<glam::Quat>],
         checks: Checks,
     ) -> Result<(), BatchError> {
         #[cfg(target_arch = "x86_64")]
@@ -135,7 +135,7 @@ impl BestLanes for f64 {
         arm: &Arm<f64>,
         targets: &[DVec3],
         swivels: &[f64],
-        poses: &mut [ArmPose<f64>],
+        poses: &mut [ArmPose<glam::DQuat>],
         checks: Checks,
     ) -> Result<(), BatchError> {
         #[cfg(target_arch = "x86_64")]
@@ -174,7 +174,12 @@ impl<T: BestLanes> Arm<T> {
     /// assert_eq!(error.index, 1);
     /// # Ok::<(), ik::IkError>(())
     /// ```
-    pub fn solve_many(&self, targets: &[T::Vec3], swivels: &[T], poses: &mut [ArmPose<T>]) -> Result<(), BatchError> {
+    pub fn solve_many(
+        &self,
+        targets: &[T::Vec3],
+        swivels: &[T],
+        poses: &mut [ArmPose<T::Quat>],
+    ) -> Result<(), BatchError> {
         assert_lengths(targets.len(), swivels.len(), poses.len());
         T::solve_on_lanes(self, targets, swivels, poses, Checks::Needed)
     }

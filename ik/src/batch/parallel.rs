@@ -64,7 +64,7 @@ impl<T: BestLanes> Arm<T> {
         &self,
         targets: &[T::Vec3],
         swivels: &[T],
-        poses: &mut [ArmPose<T>],
+        poses: &mut [ArmPose<T::Quat>],
     ) -> Result<(), BatchError> {
         assert_lengths(targets.len(), swivels.len(), poses.len());
         let task = task_size(targets.len());

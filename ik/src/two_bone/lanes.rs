@@ -67,11 +67,6 @@ pub(crate) trait BatchJob: Copy {
     fn solve_validated(&self) -> Result<Self::Correction, IkError>;
     /// A correction from its quaternions' `(x, y, z, w)`.
     fn correction(start: [Self::Scalar; 4], mid: [Self::Scalar; 4], reached: bool) -> Self::Correction;
-    /// The job's distance thresholds: below `TINY` of the chain's length a distance is 0, below
-    /// `PARALLEL` of its length a direction's part across the target line is none.
-    const TINY: f64;
-    /// See [`Self::TINY`].
-    const PARALLEL: f64;
 }
 
 /// Number `k` of the jobs' [`BatchJob::quads`], counted through the groups.
@@ -327,12 +322,12 @@ fn solve_lanes<L: Lanes, J: BatchJob<Scalar = ScalarOf<L>>>(c: &Columns<L>) -> O
     let hinge = hinge.scale(inverse_hinge);
     let hinge = flip_sign_by(hinge, mid_determinant);
     // Not skewed: perpendicular to both bones (with a margin).
-    let parallel = constant(J::PARALLEL);
+    let parallel = constant(ScalarOf::<L>::PARALLEL.into());
     require(parallel * constant(0.5) * l1 - hinge.dot(upper).abs());
     require(parallel * constant(0.5) * l2 - lower.dot(hinge).abs());
 
     // The direction, and the swivel towards the pole (off the line, off the Z axis).
-    let tiny = constant(J::TINY) * scale;
+    let tiny = constant(ScalarOf::<L>::TINY.into()) * scale;
     require(target_distance - constant(2.0) * tiny);
     let direction = to_target.divide(target_distance);
     require(pole.cross(direction).dot(pole.cross(direction)) - constant(4.0) * parallel * parallel * pole.dot(pole));
