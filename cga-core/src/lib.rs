@@ -17,7 +17,7 @@
 //!     let c_e: DualCircle = s1 ^ s2;            // typed let: checked at compile time
 //!     c_e
 //! };
-//! // The paper's Maple result: C_e has 0.5·(|pw|² + L1² − L2²) on e45, i.e. −… on e0inf.
+//! // The paper's Maple result for C_e: its e0inf coefficient is −½(|pw|² + L1² − L2²).
 //! let expected = -0.5 * (3.0 * 1.1f32 * 1.1 + 1.4 * 1.4 - 1.3 * 1.3);
 //! assert!((c.e0inf - expected).abs() < 1e-6);
 //! ```
@@ -29,7 +29,8 @@
 //! - [`guide::conventions`]: the basis, the metric, `e0`/`einf`, `up()`, `dual`/`undual`, and
 //!   the quaternion mapping `i = e3∧e2`, `j = e1∧e3`, `k = e2∧e1`;
 //! - [`guide::types`]: every named type, its blades, fixed coefficients and glam conversions;
-//! - [`guide::operators`]: `- * / + - << >> & ^ |`, Rust's precedence and its traps;
+//! - [`guide::operators`]: unary `-`, then `* /`, `+ -`, `<< >>`, `&`, `^`, `|` (Rust's
+//!   precedence) and its traps;
 //! - [`guide::functions`]: every built-in function, from `dual` to `log`;
 //! - [`guide::lets_and_naming`]: names, typed lets, typed inputs, `cut`, `unit`, `select`;
 //! - [`guide::helpers`]: [`cga_module!`], `use`, and helpers local to a block;
