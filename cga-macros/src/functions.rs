@@ -86,6 +86,14 @@ pub enum Builtin {
     /// `x / norm(x)`.
     Normalize,
     Inverse,
+    /// `sandwich(v, x) = v x ~v`, of a versor `v` typed as `x`'s grades.
+    Sandwich,
+    /// `commutator(a, b) = ½(a b − b a)`.
+    Commutator,
+    /// `project(a, b) = (a ⌋ b) ⌋ b⁻¹`, the projection of the blade `a` onto the blade `b`.
+    Project,
+    /// `reject(a, b) = a − project(a, b)`.
+    Reject,
     /// The exponential of a rotation or motion bivector (a rotor, translator or motor).
     Exp,
     /// The logarithm of a unit motor (rotor, translator), the inverse of `Exp`.
@@ -139,6 +147,25 @@ pub const FUNCTIONS: &[Function] = &[
     Function { name: "norm", builtin: Builtin::Norm, arities: &[1], expected: "1" },
     Function { name: "normalize", builtin: Builtin::Normalize, arities: &[1], expected: "1" },
     Function { name: "inverse", builtin: Builtin::Inverse, arities: &[1], expected: "1" },
+    Function {
+        name: "sandwich",
+        builtin: Builtin::Sandwich,
+        arities: &[2],
+        expected: "2 (the versor and the value it applies to)",
+    },
+    Function { name: "commutator", builtin: Builtin::Commutator, arities: &[2], expected: "2" },
+    Function {
+        name: "project",
+        builtin: Builtin::Project,
+        arities: &[2],
+        expected: "2 (the blade and the blade to project onto)",
+    },
+    Function {
+        name: "reject",
+        builtin: Builtin::Reject,
+        arities: &[2],
+        expected: "2 (the blade and the blade to reject from)",
+    },
     Function { name: "exp", builtin: Builtin::Exp, arities: &[1], expected: "1" },
     Function { name: "log", builtin: Builtin::Log, arities: &[1], expected: "1" },
 ];

@@ -208,6 +208,10 @@ mod never_panics {
             "x / 0",
             "inverse(0)",
             "let a: Multivector = a; inverse(a)",
+            "sandwich(0, x) + sandwich(e1 + e12, x) + sandwich(1 + e123, e4)",
+            "let a: Multivector = a; let p: Point = p; (sandwich(a, p), sandwich(p, a), sandwich(p, p))",
+            "project(x, 0) + reject(e1, einf) + project(e1, e1 + e12) + commutator(x)",
+            "let a: Multivector = a; (project(a, a), reject(a, e12), commutator(a, a))",
             "let a: Point = a; let b: Point = a; (a, b, a << b)",
             "(x,)",
             "()",
@@ -267,9 +271,11 @@ mod never_panics {
                         "inverse",
                         "sin"
                     ]),
-                    inner
+                    inner.clone()
                 )
                     .prop_map(|(f, a)| format!("{f}({a})")),
+                (prop::sample::select(vec!["sandwich", "commutator", "project", "reject"]), inner.clone(), inner)
+                    .prop_map(|(f, a, b)| format!("{f}({a}, {b})")),
             ]
         })
     }

@@ -372,3 +372,117 @@ proptest! {
         prop_assert!(DVec3::from(moved).abs_diff_eq(expected, 1e-12 * (1.0 + expected.length())), "{moved:?} vs {expected}");
     }
 }
+
+proptest! {
+    /// `sandwich(r, v)` with a rotor from a quaternion turns a vector as `Quat * Vec3` does, and
+    /// is a `Vector` by inference: a versor's sandwich keeps the grades of what it applies to.
+    #[test]
+    fn a_rotors_sandwich_of_a_vector_is_the_quaternions_rotation(
+        axis in prop::array::uniform3(-1.0..1.0f32),
+        angle in -6.3..6.3f32,
+        v in prop::array::uniform3(-3.0..3.0f32),
+    ) {
+        let axis = Vec3::from(axis);
+        prop_assume!(axis.length() > 1e-3);
+        let q = Quat::from_axis_angle(axis.normalize(), angle);
+        let (r, v) = (Rotor::from(q), Vector::from(Vec3::from(v)));
+        let rotated: Vector<f32> = cga! { let r: Rotor = r; let v: Vector = v; sandwich(r, v) };
+        let expected = q * Vec3::from(v);
+        prop_assert!(Vec3::from(rotated).abs_diff_eq(expected, 1e-5), "{rotated:?} vs {expected}");
+    }
+
+    /// A motor built as `T R` moves a point rigidly by its sandwich, and a rotor's sandwich of a
+    /// dual plane is a `DualPlane` by inference, the plane turned about the origin.
+    #[test]
+    fn a_motors_sandwich_of_a_point_moves_it_rigidly(
+        axis in prop::array::uniform3(-1.0..1.0f64),
+        angle in -3.1..3.1f64,
+        t in prop::array::uniform3(-5.0..5.0f64),
+        x in prop::array::uniform3(-5.0..5.0f64),
+        d in -3.0..3.0f64,
+    ) {
+        let axis = DVec3::from(axis);
+        prop_assume!(axis.length() > 1e-3);
+        let (q, t, x) = (DQuat::from_axis_angle(axis.normalize(), angle), DVec3::from(t), DVec3::from(x));
+        let (rotor, translator, point) = (Rotor::from(q), cga_core::Translator::from(t), Point::from(x));
+        let moved: Vector<f64> = cga! {
+            let r: Rotor = rotor;
+            let t: Translator = translator;
+            let p: Point = point;
+            let m = t * r;
+            down(sandwich(m, p))
+        };
+        prop_assert!(DVec3::from(moved).abs_diff_eq(q * x + t, 1e-9), "{moved:?} vs {}", q * x + t);
+        // The plane n · y = d, turned: normal q n, the same distance.
+        let n = x.try_normalize().unwrap_or(DVec3::X);
+        let plane = cga_core::DualPlane::new(n.x, n.y, n.z, d);
+        let turned: cga_core::DualPlane<f64> = cga! { let r: Rotor = rotor; let p: DualPlane = plane; sandwich(r, p) };
+        prop_assert!(DVec3::new(turned.e1, turned.e2, turned.e3).abs_diff_eq(q * n, 1e-12));
+        prop_assert!((turned.einf - d).abs() <= 1e-12);
+    }
+
+    /// `project(v, B)` onto a Euclidean plane `B = a ∧ b` is `v − (v · n) n` for its unit normal
+    /// `n`, `reject(v, B)` is `(v · n) n`: together `v`, the rejection orthogonal to the plane
+    /// (`reject ⌋ B = 0`) and the projection in it (`project ∧ B = 0`).
+    #[test]
+    fn project_and_reject_split_a_vector_by_a_plane(
+        a in prop::array::uniform3(-2.0..2.0f64),
+        b in prop::array::uniform3(-2.0..2.0f64),
+        v in prop::array::uniform3(-3.0..3.0f64),
+    ) {
+        let (a, b, v) = (DVec3::from(a), DVec3::from(b), DVec3::from(v));
+        let n = a.cross(b);
+        prop_assume!(n.length() > 0.1);
+        let n = n.normalize();
+        let (a, b, v) = (Vector::from(a), Vector::from(b), Vector::from(v));
+        type Split = (Vector<f64>, Vector<f64>, Vector<f64>, Multivector<f64>, Multivector<f64>);
+        let (projected, rejected, sum, orthogonal, in_plane): Split = cga! {
+            let a: Vector = a;
+            let b: Vector = b;
+            let v: Vector = v;
+            let plane = a ^ b;
+            let p = project(v, plane);
+            let r = reject(v, plane);
+            // Typed: a value the expansion proves exactly 0 would be inferred a Scalar.
+            let orthogonal: Multivector = r << plane;
+            let in_plane: Multivector = p ^ plane;
+            (p, r, p + r, orthogonal, in_plane)
+        };
+        let v = DVec3::from(v);
+        prop_assert!(DVec3::from(projected).abs_diff_eq(v - v.dot(n) * n, 1e-12), "{projected:?}");
+        prop_assert!(DVec3::from(rejected).abs_diff_eq(v.dot(n) * n, 1e-12), "{rejected:?}");
+        prop_assert!(DVec3::from(sum).abs_diff_eq(v, 1e-12));
+        prop_assert!(orthogonal.coefficients.iter().all(|c| c.abs() <= 1e-12), "{orthogonal:?}");
+        prop_assert!(in_plane.coefficients.iter().all(|c| c.abs() <= 1e-12), "{in_plane:?}");
+    }
+
+    /// The commutator of two bivectors is a bivector — a `DualCircle` of any two, a `DualLine`
+    /// of two motion bivectors (their Lie algebra is closed) — and is `½(a b − b a)`.
+    #[test]
+    fn the_commutator_of_two_bivectors_is_a_bivector(values in prop::collection::vec(-2.0..2.0f64, 32)) {
+        let c = |i: usize| values[i];
+        let (a, b) = (
+            DualCircle::new(c(0), c(1), c(2), c(3), c(4), c(5), c(6), c(7), c(8), c(9)),
+            DualCircle::new(c(10), c(11), c(12), c(13), c(14), c(15), c(16), c(17), c(18), c(19)),
+        );
+        // The typed lets check that no other grade is left.
+        let commutator: DualCircle<f64> =
+            cga! { let a: DualCircle = a; let b: DualCircle = b; let c: DualCircle = commutator(a, b); c };
+        let (a, b) = (Multivector::from(a), Multivector::from(b));
+        let expected = (a * b - b * a).scale(0.5);
+        for (x, e) in Multivector::from(commutator).coefficients.iter().zip(&expected.coefficients) {
+            prop_assert!((x - e).abs() <= 1e-12 * (1.0 + e.abs()), "{commutator:?} vs {expected:?}");
+        }
+        let (l, m) = (
+            cga_core::DualLine::new(c(20), c(21), c(22), c(23), c(24), c(25)),
+            cga_core::DualLine::new(c(26), c(27), c(28), c(29), c(30), c(31)),
+        );
+        let motion: cga_core::DualLine<f64> =
+            cga! { let l: DualLine = l; let m: DualLine = m; let c: DualLine = commutator(l, m); c };
+        let (l, m) = (Multivector::from(l), Multivector::from(m));
+        let expected = (l * m - m * l).scale(0.5);
+        for (x, e) in Multivector::from(motion).coefficients.iter().zip(&expected.coefficients) {
+            prop_assert!((x - e).abs() <= 1e-12 * (1.0 + e.abs()), "{motion:?} vs {expected:?}");
+        }
+    }
+}

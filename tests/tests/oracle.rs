@@ -618,3 +618,156 @@ mod exp {
         );
     }
 }
+
+/// One test module per left type, one test per right type, of a built-in function of two
+/// values against `reference`.
+macro_rules! binary_function {
+    ($function:ident $reference:tt [$($a:ident: $ta:ty = $ca:ident),*] $types:tt) => {
+        $(
+            mod $a {
+                use super::*;
+                binary_function!(@row $function $reference $ta = $ca; $types);
+            }
+        )*
+    };
+    (@row $function:ident $reference:tt $ta:ty = $ca:ident; [$($b:ident: $tb:ty = $cb:ident),*]) => {
+        $(
+            #[test]
+            fn $b() {
+                check_binary::<$ta, $tb>(
+                    |a, b| cga! { let a: $ca = a; let b: $cb = b; let r: Multivector = $function(a, b); r },
+                    $reference,
+                );
+            }
+        )*
+    };
+}
+
+/// `commutator(a, b) = ½(a b − b a)` on every pair of types.
+mod commutator {
+    use super::*;
+
+    macro_rules! commutator {
+        ([$($rows:tt)*]) => {
+            binary_function!(commutator (|a: Multivector<f64>, b: Multivector<f64>| (a * b - b * a).scale(0.5)) [$($rows)*] [$($rows)*]);
+        };
+    }
+
+    all_types!(commutator);
+}
+
+/// The types whose values are all blades or versors (`v ~v` a scalar for every value), as rows
+/// for `sandwich`, `project` and `reject`; `Point` among them for `sandwich` only (its `v ~v` is
+/// exactly 0: it has no inverse to project with).
+macro_rules! versors {
+    ($callback:ident $($args:tt)*) => {
+        $callback!($($args)* [
+            scalar: f64 = Scalar,
+            vector: Vector<f64> = Vector,
+            conformal_vector: ConformalVector<f64> = ConformalVector,
+            dual_sphere: DualSphere<f64> = DualSphere,
+            dual_origin_sphere: DualOriginSphere<f64> = DualOriginSphere,
+            dual_plane: DualPlane<f64> = DualPlane,
+            dual_flat_point: DualFlatPoint<f64> = DualFlatPoint,
+            sphere: Sphere<f64> = Sphere,
+            plane: Plane<f64> = Plane,
+            flat_point: FlatPoint<f64> = FlatPoint,
+            rotor: Rotor<f64> = Rotor,
+            translator: Translator<f64> = Translator,
+            pseudoscalar: Pseudoscalar<f64> = Pseudoscalar
+        ]);
+    };
+}
+
+/// `sandwich(v, x) = v x ~v` of every versor type by every type, against the reference's two
+/// geometric products: the grades the macro drops are the reference's zeros.
+mod sandwich {
+    use super::*;
+
+    macro_rules! by_every_type {
+        ([$($versors:tt)*] [$($rows:tt)*]) => {
+            binary_function!(sandwich (|v: Multivector<f64>, x: Multivector<f64>| v * x * v.reverse()) [$($versors)*] [$($rows)*]);
+        };
+    }
+
+    macro_rules! sandwich_rows {
+        ([$($versors:tt)*]) => {
+            all_types!(by_every_type [$($versors)*]);
+        };
+    }
+
+    versors!(with_point(sandwich_rows));
+
+    /// `1 + e123` has `v ~v = 2` but mixes parities and is no versor (it takes `e4` to grade
+    /// 4): the product is kept whole.
+    #[test]
+    fn of_mixed_parity_is_the_whole_product() {
+        check_unary::<Vector<f64>>(
+            |x| {
+                let s = x.e1;
+                cga! { let x: Vector = x; let r: Multivector = sandwich(s + e123, x + e4); r }
+            },
+            |x| {
+                let v = Multivector::scalar(x.coefficients[1]) + Multivector::blade("e123").unwrap();
+                v * (x + Multivector::blade("e4").unwrap()) * v.reverse()
+            },
+        );
+    }
+}
+
+/// `project(a, b) = (a ⌋ b) ⌋ b⁻¹` and `reject(a, b) = a − project(a, b)` of every type onto
+/// every invertible type, on the samples where `b⁻¹` is well conditioned (as for `inverse`).
+mod project_and_reject {
+    use super::*;
+
+    fn well_conditioned(b: &Multivector<f64>) -> bool {
+        let size: f64 = b.coefficients.iter().map(|c| c * c).sum();
+        b.geometric(&b.reverse()).scalar_part().abs() >= 0.05 * size
+    }
+
+    fn projection(a: Multivector<f64>, b: Multivector<f64>) -> Multivector<f64> {
+        (a << b) << b.inverse()
+    }
+
+    macro_rules! onto {
+        ([$($a:ident: $ta:ty = $ca:ident),*] $types:tt) => {
+            $(
+                mod $a {
+                    use super::*;
+                    onto!(@row $ta = $ca; $types);
+                }
+            )*
+        };
+        (@row $ta:ty = $ca:ident; [$($b:ident: $tb:ty = $cb:ident),*]) => {
+            $(
+                #[test]
+                fn $b() {
+                    check(&|values| {
+                        let (a, b) = (<$ta as Sample>::sample(&values[..32]), <$tb as Sample>::sample(&values[32..]));
+                        if !well_conditioned(&b.into()) {
+                            return (Multivector::zero(), Multivector::zero());
+                        }
+                        let (projected, rejected): (Multivector<f64>, Multivector<f64>) = cga! {
+                            let a: $ca = a;
+                            let b: $cb = b;
+                            let p: Multivector = project(a, b);
+                            let r: Multivector = reject(a, b);
+                            (p, r)
+                        };
+                        let (a, b) = (Multivector::from(a), Multivector::from(b));
+                        assert_close(&rejected, &(a - projection(a, b)), TOLERANCE);
+                        (projected, projection(a, b))
+                    });
+                }
+            )*
+        };
+    }
+
+    macro_rules! onto_every_versor {
+        ([$($rows:tt)*]) => {
+            versors!(onto [$($rows)*]);
+        };
+    }
+
+    all_types!(onto_every_versor);
+}

@@ -1,7 +1,7 @@
 //! The built-in functions' calls: the dispatch by the table of [`crate::functions`] (or to a
 //! helper of the block), the arguments' checks, and the expansion of each function but `exp`
 //! and `log` (`exponential`): `up`, `down`, `unit`, `cut`, `grade`, `norm`, `sqrt`, `abs`,
-//! `select`, `inverse` and the scalar functions.
+//! `select`, `inverse`, `sandwich`, `commutator`, `project`, `reject` and the scalar functions.
 
 use syn::Ident;
 
@@ -9,6 +9,7 @@ use super::{Expander, Origin};
 use crate::algebra::{Multivector, Product};
 use crate::blade::{self, NullBlade};
 use crate::functions::{self, Builtin, ScalarFunction};
+use crate::identity;
 use crate::infer;
 use crate::parse::{Expr, ExprKind};
 use crate::polynomial::{Atom, AtomId, Polynomial};
@@ -131,6 +132,17 @@ impl Expander<'_> {
             }
             Builtin::Exp | Builtin::Scalar(ScalarFunction::Exp) => self.exp(&x, argument)?,
             Builtin::Inverse => self.inverse(&x, argument)?,
+            Builtin::Sandwich => self.sandwich(&x, &values[1], argument)?,
+            Builtin::Commutator => {
+                let forward = self.product(x.clone(), values[1].clone(), Product::Geometric);
+                let backward = self.product(values[1].clone(), x, Product::Geometric);
+                forward.sub(&backward).scale(&Polynomial::constant(Rational::new(1, 2)), &self.atoms)
+            }
+            Builtin::Project => self.project(&x, &values[1], &function, &arguments[1])?,
+            Builtin::Reject => {
+                let projection = self.project(&x, &values[1], &function, &arguments[1])?;
+                x.sub(&projection)
+            }
             // Answered above, from its unevaluated arguments (k must be a literal).
             Builtin::Grade => return None,
             // Internal (`exp`'s tolerance): no row of the table names it.
@@ -194,6 +206,74 @@ impl Expander<'_> {
             return None;
         }
         self.divide(x.reverse(), norm, argument)
+    }
+
+    /// `sandwich(v, x) = v x ~v`. In five dimensions an even or odd `v` whose `v ~v` is a
+    /// non-zero scalar is a versor, and then the product keeps each grade of `x` (it is `x`'s
+    /// conjugation by `v`, scaled by `v ~v`), so the other grades are dropped: their
+    /// coefficients are 0 wherever `v ~v ≠ 0`, even where facts (`unit`, `sin² + cos² = 1`)
+    /// hide that from the polynomials. Of a null `v` (`v ~v = 0`) or one of mixed parity
+    /// (`1 + e123` has `v ~v = 2` but moves `e4` to grade 4) the argument fails, and the
+    /// product is kept whole.
+    fn sandwich(&mut self, v: &Multivector, x: &Multivector, argument: &Expr) -> Option<Multivector> {
+        let square = self.times_reverse(v);
+        let Some(norm) = square.as_scalar() else {
+            self.errors.spanned(
+                &argument.tokens,
+                format!(
+                    "`sandwich(v, x)` needs a versor v (v * reverse(v) a scalar), but v * reverse(v) here has \
+                     the blades {}; for the general product write `v * x * reverse(v)`",
+                    infer::blade_names(&square).join(" ")
+                ),
+            );
+            return None;
+        };
+        let left = self.product(v.clone(), x.clone(), Product::Geometric);
+        let product = self.product(left, v.reverse(), Product::Geometric);
+        let parities: std::collections::BTreeSet<u32> = v.terms().map(|(mask, _)| mask.count_ones() % 2).collect();
+        if norm.is_zero() || parities.len() > 1 {
+            return Some(product);
+        }
+        let grades: std::collections::BTreeSet<u32> = x.terms().map(|(mask, _)| mask.count_ones()).collect();
+        Some(grades.into_iter().fold(Multivector::default(), |sum, grade| sum.add(&product.grade_part(grade))))
+    }
+
+    /// `v ~v`, each coefficient tested for 0 through the named temporaries' definitions: a
+    /// versor bound by a `let` has named coefficients, and its `v ~v` is a scalar only through
+    /// them.
+    fn times_reverse(&mut self, v: &Multivector) -> Multivector {
+        let square = self.product(v.clone(), v.reverse(), Product::Geometric);
+        square.map(|_, p| if identity::is_zero(p, &self.atoms) { Polynomial::zero() } else { p.clone() })
+    }
+
+    /// `project(a, b) = (a ⌋ b) ⌋ b⁻¹` (also `reject`'s, named `function` in the errors), with
+    /// `b⁻¹ = reverse(b) / (b · reverse(b))` as `inverse` computes it.
+    fn project(&mut self, a: &Multivector, b: &Multivector, function: &str, onto: &Expr) -> Option<Multivector> {
+        let square = self.times_reverse(b);
+        let Some(norm) = square.as_scalar() else {
+            self.errors.spanned(
+                &onto.tokens,
+                format!(
+                    "`{function}(a, b)` needs an invertible blade b (b * reverse(b) a scalar), but b * reverse(b) \
+                     here has the blades {}",
+                    infer::blade_names(&square).join(" ")
+                ),
+            );
+            return None;
+        };
+        if norm.is_zero() {
+            self.errors.spanned(
+                &onto.tokens,
+                format!(
+                    "`{function}(a, b)` needs an invertible blade b, but b * reverse(b) is exactly 0 here \
+                     (a null vector or blade has no inverse to project with)"
+                ),
+            );
+            return None;
+        }
+        let inverse = self.divide(b.reverse(), norm, onto)?;
+        let contraction = self.product(a.clone(), b.clone(), Product::LeftContraction);
+        Some(self.product(contraction, inverse, Product::LeftContraction))
     }
 
     /// `down(x)`: the Euclidean position `x_E / (−einf ⌋ x)` of a point (or a sphere's centre)
