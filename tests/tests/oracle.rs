@@ -257,12 +257,35 @@ mod normalize {
     types_but_scalar_and_point!(with_scalar(normalize));
 }
 
+/// The types whose values are all blades or versors (`v ~v` a scalar for every value), as rows
+/// for `inverse`, `sandwich`, `project` and `reject`; `Point` joins them for `sandwich` only
+/// (its `v ~v` is exactly 0: it has no inverse).
+macro_rules! versors {
+    ($callback:ident $($args:tt)*) => {
+        $callback!($($args)* [
+            scalar: f64 = Scalar,
+            vector: Vector<f64> = Vector,
+            conformal_vector: ConformalVector<f64> = ConformalVector,
+            dual_sphere: DualSphere<f64> = DualSphere,
+            dual_origin_sphere: DualOriginSphere<f64> = DualOriginSphere,
+            dual_plane: DualPlane<f64> = DualPlane,
+            dual_flat_point: DualFlatPoint<f64> = DualFlatPoint,
+            sphere: Sphere<f64> = Sphere,
+            plane: Plane<f64> = Plane,
+            flat_point: FlatPoint<f64> = FlatPoint,
+            rotor: Rotor<f64> = Rotor,
+            translator: Translator<f64> = Translator,
+            pseudoscalar: Pseudoscalar<f64> = Pseudoscalar
+        ]);
+    };
+}
+
 /// `inverse` for the types whose values are all blades or versors, on the samples where it
 /// is well conditioned: `|⟨x ~x⟩₀| ≥ 0.05 · Σ xᵢ²`. Nearer a null value the inverse's size
 /// makes any two evaluations differ by more than the tolerance (the metric is indefinite, so
 /// a random sample lands there now and then), and that is roundoff, not a wrong inverse.
 macro_rules! inverse {
-    ($($a:ident: $ta:ty = $ca:ident),*) => {
+    ([$($a:ident: $ta:ty = $ca:ident),*]) => {
         mod inverse {
             use super::*;
 
@@ -297,21 +320,7 @@ macro_rules! inverse {
     };
 }
 
-inverse!(
-    scalar: f64 = Scalar,
-    vector: Vector<f64> = Vector,
-    conformal_vector: ConformalVector<f64> = ConformalVector,
-    dual_sphere: DualSphere<f64> = DualSphere,
-    dual_origin_sphere: DualOriginSphere<f64> = DualOriginSphere,
-    dual_plane: DualPlane<f64> = DualPlane,
-    dual_flat_point: DualFlatPoint<f64> = DualFlatPoint,
-    sphere: Sphere<f64> = Sphere,
-    plane: Plane<f64> = Plane,
-    flat_point: FlatPoint<f64> = FlatPoint,
-    rotor: Rotor<f64> = Rotor,
-    translator: Translator<f64> = Translator,
-    pseudoscalar: Pseudoscalar<f64> = Pseudoscalar
-);
+versors!(inverse);
 
 mod scalar_functions {
     use super::*;
@@ -643,40 +652,25 @@ macro_rules! binary_function {
     };
 }
 
-/// `commutator(a, b) = ½(a b − b a)` on every pair of types.
+/// `commutator(a, b) = ½(a b − b a)` of the blade and versor types with every type (the
+/// identities test it on general bivectors): built on the geometric product, which is
+/// checked on every pair above.
 mod commutator {
     use super::*;
 
-    macro_rules! commutator {
-        ([$($rows:tt)*]) => {
-            binary_function!(commutator (|a: Multivector<f64>, b: Multivector<f64>| (a * b - b * a).scale(0.5)) [$($rows)*] [$($rows)*]);
+    macro_rules! by_every_type {
+        ([$($left:tt)*] [$($rows:tt)*]) => {
+            binary_function!(commutator (|a: Multivector<f64>, b: Multivector<f64>| (a * b - b * a).scale(0.5)) [$($left)*] [$($rows)*]);
         };
     }
 
-    all_types!(commutator);
-}
+    macro_rules! commutator_rows {
+        ([$($left:tt)*]) => {
+            all_types!(by_every_type [$($left)*]);
+        };
+    }
 
-/// The types whose values are all blades or versors (`v ~v` a scalar for every value), as rows
-/// for `sandwich`, `project` and `reject`; `Point` among them for `sandwich` only (its `v ~v` is
-/// exactly 0: it has no inverse to project with).
-macro_rules! versors {
-    ($callback:ident $($args:tt)*) => {
-        $callback!($($args)* [
-            scalar: f64 = Scalar,
-            vector: Vector<f64> = Vector,
-            conformal_vector: ConformalVector<f64> = ConformalVector,
-            dual_sphere: DualSphere<f64> = DualSphere,
-            dual_origin_sphere: DualOriginSphere<f64> = DualOriginSphere,
-            dual_plane: DualPlane<f64> = DualPlane,
-            dual_flat_point: DualFlatPoint<f64> = DualFlatPoint,
-            sphere: Sphere<f64> = Sphere,
-            plane: Plane<f64> = Plane,
-            flat_point: FlatPoint<f64> = FlatPoint,
-            rotor: Rotor<f64> = Rotor,
-            translator: Translator<f64> = Translator,
-            pseudoscalar: Pseudoscalar<f64> = Pseudoscalar
-        ]);
-    };
+    versors!(commutator_rows);
 }
 
 /// `sandwich(v, x) = v x ~v` of every versor type by every type, against the reference's two
