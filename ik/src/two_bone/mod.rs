@@ -17,25 +17,6 @@ use crate::limits::JointLimits;
 use crate::real::Real;
 use crate::IkError;
 
-/// The f32 jobs on the best lanes this CPU has: AVX registers where the CPU has AVX2 (chosen
-/// at run time), `wide`'s elsewhere.
-fn solve_many_f32<J: BatchJob<Scalar = f32>>(jobs: &[J], corrections: &mut [J::Correction]) -> Result<(), BatchError> {
-    #[cfg(target_arch = "x86_64")]
-    if let Some(result) = avx::solve_jobs_f32(jobs, corrections) {
-        return result;
-    }
-    lanes::solve_jobs::<wide::f32x8, J>(jobs, corrections)
-}
-
-/// The f64 jobs on the best lanes this CPU has.
-fn solve_many_f64<J: BatchJob<Scalar = f64>>(jobs: &[J], corrections: &mut [J::Correction]) -> Result<(), BatchError> {
-    #[cfg(target_arch = "x86_64")]
-    if let Some(result) = avx::solve_jobs_f64(jobs, corrections) {
-        return result;
-    }
-    lanes::solve_jobs::<wide::f64x4, J>(jobs, corrections)
-}
-
 /// Joint limits and the frame they are read in (`TwoBoneIk::solve_limited`).
 type Limited<'a, T> = (&'a JointLimits<<T as Real>::Vec3, T>, <T as Real>::Quat);
 
@@ -483,7 +464,11 @@ impl BestJobLanes for f32 {
         jobs: &[TwoBoneIk<glam::Mat4, glam::Vec3, f32>],
         corrections: &mut [TwoBoneCorrection<glam::Quat>],
     ) -> Result<(), BatchError> {
-        solve_many_f32(jobs, corrections)
+        #[cfg(target_arch = "x86_64")]
+        if let Some(result) = avx::solve_jobs_f32(jobs, corrections) {
+            return result;
+        }
+        lanes::solve_jobs::<wide::f32x8, _>(jobs, corrections)
     }
 }
 
@@ -492,7 +477,11 @@ impl BestJobLanes for f64 {
         jobs: &[TwoBoneIk<glam::DMat4, glam::DVec3, f64>],
         corrections: &mut [TwoBoneCorrection<glam::DQuat>],
     ) -> Result<(), BatchError> {
-        solve_many_f64(jobs, corrections)
+        #[cfg(target_arch = "x86_64")]
+        if let Some(result) = avx::solve_jobs_f64(jobs, corrections) {
+            return result;
+        }
+        lanes::solve_jobs::<wide::f64x4, _>(jobs, corrections)
     }
 }
 
