@@ -41,14 +41,36 @@
 //!
 //! [`Multivector`] is a dense, run-time reference implementation of the same algebra, used as
 //! the tests' oracle.
+//!
+//! # Features
+//!
+//! glam from 0.29 to 0.34 is accepted, so the crate takes the glam your engine has (Bevy
+//! 0.19's is 0.32). All features are additive:
+//!
+//! - `std` (default): the standard library. Without it the crate is `#![no_std]`.
+//! - `libm`: the float functions (`sqrt`, `sin`, `atan2`, …) from `libm`, for `no_std`
+//!   (`default-features = false, features = ["libm"]`; needs glam 0.33 or newer, whose f64
+//!   types are a feature).
+//! - `mint`: every named type with a `mint` counterpart converts from and to it ([`Point`] ↔
+//!   `mint::Point3`, [`Vector`] ↔ `mint::Vector3`, [`Rotor`] ↔ `mint::Quaternion`, with
+//!   glam's quaternion mapping), so nalgebra, cgmath or any mint-speaking crate passes its
+//!   values straight into a block.
+//! - `serde`: `Serialize` and `Deserialize` on every named type (by field name) and on
+//!   [`Multivector`].
+#![cfg_attr(not(any(feature = "std", test)), no_std)]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!("cga-core needs its `std` feature or, without `std`, its `libm` feature for the float functions");
 
 // Lets the macro's `::cga_core::…` paths resolve inside this crate's own tests.
 extern crate self as cga_core;
 
 mod expansion;
 mod glam_conversions;
+#[cfg(feature = "mint")]
+mod mint_conversions;
 mod multivector;
 mod named;
 mod scalar;

@@ -26,6 +26,7 @@ use crate::Scalar;
 /// assert_eq!(e1.dual().undual(), e1);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Multivector<T> {
     /// Coefficients indexed by orthonormal blade bitmask.
     pub coefficients: [T; 32],
@@ -69,28 +70,28 @@ impl<T: Scalar> Multivector<T> {
             Some(d) => (d, true),
             None => (rest, false),
         };
-        let mut vectors = Vec::new();
-        for c in digits.chars() {
-            vectors.push(match c {
-                '0' => Self::origin(),
-                '1'..='5' => Self::basis_vector(c as usize - '1' as usize),
-                _ => return None,
-            });
-        }
-        if infinity {
-            vectors.push(Self::infinity());
-        }
-        let mut seen = Vec::new();
-        for c in digits.chars() {
-            if seen.contains(&c) {
-                return None;
-            }
-            seen.push(c);
-        }
-        if vectors.is_empty() {
+        if digits.is_empty() && !infinity {
             return None;
         }
-        Some(vectors.into_iter().fold(Self::scalar(T::from_f64(1.0)), |acc, v| acc.outer(&v)))
+        // The outer product of the named vectors, left to right; a repeated digit is no blade.
+        let mut seen = 0u32;
+        let mut blade = Self::scalar(T::from_f64(1.0));
+        for c in digits.chars() {
+            let (bit, vector) = match c {
+                '0' => (1 << 5, Self::origin()),
+                '1'..='5' => (1 << (c as u32 - '1' as u32), Self::basis_vector(c as usize - '1' as usize)),
+                _ => return None,
+            };
+            if seen & bit != 0 {
+                return None;
+            }
+            seen |= bit;
+            blade = blade.outer(&vector);
+        }
+        if infinity {
+            blade = blade.outer(&Self::infinity());
+        }
+        Some(blade)
     }
 
     fn basis_vector(index: usize) -> Self {

@@ -27,6 +27,7 @@ macro_rules! named_type {
     ) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
         #[repr(C)]
         pub struct $name<T> {
             $(
@@ -351,6 +352,7 @@ named_type! {
 /// assert_eq!(d, 0.0);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[repr(C)]
 pub struct Point<T> {
     /// The `e1` coordinate.

@@ -49,6 +49,20 @@ pub trait Scalar:
     fn select(self, if_nonnegative: Self, otherwise: Self) -> Self;
 }
 
+/// A float function of `std`, or of `libm` in a build without `std`.
+#[cfg(feature = "std")]
+macro_rules! float {
+    ($t:ty, $f:ident($($x:expr),*)) => {
+        <$t>::$f($($x),*)
+    };
+}
+#[cfg(not(feature = "std"))]
+macro_rules! float {
+    ($t:ty, $f:ident($($x:expr),*)) => {
+        libm::Libm::<$t>::$f($($x),*)
+    };
+}
+
 macro_rules! float_scalar {
     ($t:ty, $v:ty) => {
         impl Scalar for $t {
@@ -58,7 +72,7 @@ macro_rules! float_scalar {
             }
             #[inline(always)]
             fn sqrt(self) -> Self {
-                <$t>::sqrt(self)
+                float!($t, sqrt(self))
             }
             #[inline(always)]
             fn abs(self) -> Self {
@@ -70,19 +84,19 @@ macro_rules! float_scalar {
             }
             #[inline(always)]
             fn sin(self) -> Self {
-                <$t>::sin(self)
+                float!($t, sin(self))
             }
             #[inline(always)]
             fn cos(self) -> Self {
-                <$t>::cos(self)
+                float!($t, cos(self))
             }
             #[inline(always)]
             fn atan2(self, x: Self) -> Self {
-                <$t>::atan2(self, x)
+                float!($t, atan2(self, x))
             }
             #[inline(always)]
             fn exp(self) -> Self {
-                <$t>::exp(self)
+                float!($t, exp(self))
             }
             #[inline(always)]
             fn epsilon() -> Self {

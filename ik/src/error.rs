@@ -15,6 +15,7 @@ use core::fmt;
 /// assert_eq!(ik::Arm::new(-1.0, 1.0).unwrap_err(), ik::IkError::InvalidLength);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum IkError {
     /// The wrist target lies outside the reachable shell `|L1 − L2| ≤ |pw| ≤ L1 + L2`, by more
     /// than the boundary tolerance (see [`crate::Arm::solve`]). Distances are in the arm's
@@ -72,4 +73,4 @@ impl fmt::Display for IkError {
     }
 }
 
-impl std::error::Error for IkError {}
+impl core::error::Error for IkError {}

@@ -203,7 +203,9 @@ macro_rules! vector3 {
             }
             #[inline(always)]
             fn any_orthonormal_vector(self) -> $V {
-                $V::any_orthonormal_vector(self)
+                // Through a reference: glam takes `self` by reference before 0.32 and by value after,
+                // and the inherent method wins in both.
+                (&self).any_orthonormal_vector()
             }
             #[inline(always)]
             fn reject_from_normalized(self, rhs: $V) -> $V {
@@ -211,7 +213,8 @@ macro_rules! vector3 {
             }
             #[inline(always)]
             fn sqrt(self) -> $V {
-                $V::sqrt(self)
+                // Lane by lane: glam's vector `sqrt` is newer than the oldest glam supported.
+                self.map(crate::float::Float::sqrt)
             }
             #[inline(always)]
             fn cmpge(self, other: $V) -> $Mask {

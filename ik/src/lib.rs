@@ -5,10 +5,15 @@
 // generic struct).
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
+#![cfg_attr(not(any(feature = "std", test)), no_std)]
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!("ik needs its `std` feature or, without `std`, its `libm` feature for the float functions");
 
 mod arm;
 mod batch;
 mod error;
+mod float;
 mod glue;
 mod kernel;
 mod limits;

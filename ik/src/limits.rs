@@ -8,6 +8,8 @@ use core::f64::consts::PI;
 use glam::{DQuat, DVec3};
 
 use crate::arm::{Arm, ArmPose};
+#[cfg(not(any(feature = "std", test)))]
+use crate::float::Float as _;
 use crate::real::Real;
 use crate::IkError;
 
@@ -23,11 +25,28 @@ fn widened_quat<T: Real>(q: T::Quat) -> DQuat {
     DQuat::from_array(xyzw.map(Into::into))
 }
 
+/// The most intervals a [`SwivelRanges`] holds: the cone's and the twist's conditions are two
+/// arcs each (an arc through ±π is two intervals), and their intersection is at most 2 × 2.
+const MAX_INTERVALS: usize = 4;
+
 /// Disjoint closed intervals of swivel angles on (−π, π], sorted: the swivels a
-/// set of joint limits allows for one target.
-#[derive(Clone, Debug, PartialEq)]
+/// set of joint limits allows for one target. Held inline (no allocation).
+#[derive(Clone, Copy)]
 pub struct SwivelRanges {
-    intervals: Vec<(f64, f64)>,
+    intervals: [(f64, f64); MAX_INTERVALS],
+    len: usize,
+}
+
+impl PartialEq for SwivelRanges {
+    fn eq(&self, other: &Self) -> bool {
+        self.intervals() == other.intervals()
+    }
+}
+
+impl core::fmt::Debug for SwivelRanges {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_tuple("SwivelRanges").field(&self.intervals()).finish()
+    }
 }
 
 /// `x` in (−π, π].
@@ -43,12 +62,18 @@ fn wrap(x: f64) -> f64 {
 impl SwivelRanges {
     /// Every swivel.
     fn all() -> SwivelRanges {
-        SwivelRanges { intervals: vec![(-PI, PI)] }
+        SwivelRanges::from_slice(&[(-PI, PI)])
     }
 
     /// No swivel.
     fn none() -> SwivelRanges {
-        SwivelRanges { intervals: Vec::new() }
+        SwivelRanges::from_slice(&[])
+    }
+
+    fn from_slice(intervals: &[(f64, f64)]) -> SwivelRanges {
+        let mut ranges = SwivelRanges { intervals: [(0.0, 0.0); MAX_INTERVALS], len: intervals.len() };
+        ranges.intervals[..intervals.len()].copy_from_slice(intervals);
+        ranges
     }
 
     /// The arc from `lo` counter-clockwise to `hi` (any real angles; an arc of 2π or more is
@@ -63,45 +88,48 @@ impl SwivelRanges {
         let start = wrap(lo);
         let end = start + length;
         if end <= PI {
-            SwivelRanges { intervals: vec![(start, end)] }
+            SwivelRanges::from_slice(&[(start, end)])
         } else {
-            SwivelRanges { intervals: vec![(-PI, end - 2.0 * PI), (start, PI)] }
+            SwivelRanges::from_slice(&[(-PI, end - 2.0 * PI), (start, PI)])
         }
     }
 
+    /// The swivels in both; `self.len() × other.len()` must be at most [`MAX_INTERVALS`],
+    /// as it is for the limits' conditions.
     fn intersect(&self, other: &SwivelRanges) -> SwivelRanges {
-        let mut intervals = Vec::new();
-        for &(a, b) in &self.intervals {
-            for &(c, d) in &other.intervals {
+        let mut ranges = SwivelRanges::none();
+        for &(a, b) in self.intervals() {
+            for &(c, d) in other.intervals() {
                 let (lo, hi) = (a.max(c), b.min(d));
                 if lo <= hi {
-                    intervals.push((lo, hi));
+                    ranges.intervals[ranges.len] = (lo, hi);
+                    ranges.len += 1;
                 }
             }
         }
-        intervals.sort_by(|x, y| x.0.total_cmp(&y.0));
-        SwivelRanges { intervals }
+        ranges.intervals[..ranges.len].sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+        ranges
     }
 
     /// The intervals, as `(from, to)` pairs in radians on (−π, π], sorted and disjoint (an
     /// arc through ±π is two of them).
     pub fn intervals(&self) -> &[(f64, f64)] {
-        &self.intervals
+        &self.intervals[..self.len]
     }
 
     /// True when no swivel is allowed.
     pub fn is_empty(&self) -> bool {
-        self.intervals.is_empty()
+        self.len == 0
     }
 
     /// Whether the swivel `s` (any angle; taken modulo 2π) is allowed.
     pub fn contains(&self, s: f64) -> bool {
         let s = wrap(s);
-        self.intervals.iter().any(|&(lo, hi)| lo <= s && s <= hi) || (s == PI && self.contains_minus_pi())
+        self.intervals().iter().any(|&(lo, hi)| lo <= s && s <= hi) || (s == PI && self.contains_minus_pi())
     }
 
     fn contains_minus_pi(&self) -> bool {
-        self.intervals.first().is_some_and(|&(lo, _)| lo <= -PI)
+        self.intervals().first().is_some_and(|&(lo, _)| lo <= -PI)
     }
 
     /// The allowed swivel nearest `s` on the circle (`s` itself, wrapped to (−π, π], when it
@@ -114,7 +142,7 @@ impl SwivelRanges {
             let d = (wrap(s) - a).abs();
             d.min(2.0 * PI - d)
         };
-        self.intervals.iter().flat_map(|&(lo, hi)| [lo, hi]).min_by(|&a, &b| distance(a).total_cmp(&distance(b)))
+        self.intervals().iter().flat_map(|&(lo, hi)| [lo, hi]).min_by(|&a, &b| distance(a).total_cmp(&distance(b)))
     }
 }
 
@@ -139,6 +167,7 @@ fn cosine_condition(a: f64, b: f64, c: f64) -> SwivelRanges {
 /// A cone the upper arm's direction must stay in, in the shoulder's frame (the frame of the
 /// targets). `ik::Cone` is the `f32` one, `ik::DCone` the `f64` one.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Cone<V, T> {
     /// The cone's axis (any non-zero length).
     pub axis: V,
@@ -164,6 +193,7 @@ pub struct Cone<V, T> {
 /// # Ok::<(), ik::IkError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct JointLimits<V, T> {
     /// The elbow's bend range `(min, max)` within [0, π] (0: straight).
     pub elbow: (T, T),
@@ -178,6 +208,7 @@ pub struct JointLimits<V, T> {
 /// A pose solved within joint limits, and the swivel it was solved with. `ik::LimitedPose` is
 /// the `f32` one, `ik::DLimitedPose` the `f64` one.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct LimitedPose<Q, T> {
     /// The pose.
     pub pose: ArmPose<Q>,

@@ -230,11 +230,11 @@ macro_rules! real {
             }
             #[inline(always)]
             fn powi(self, n: i32) -> $t {
-                <$t>::powi(self, n)
+                crate::float::Float::powi(self, n)
             }
             #[inline(always)]
             fn sin_cos(self) -> ($t, $t) {
-                <$t>::sin_cos(self)
+                crate::float::Float::sin_cos(self)
             }
             #[inline(always)]
             fn copysign(self, sign: $t) -> $t {

@@ -33,6 +33,32 @@ impl<T: Real> core::fmt::Debug for Arm<T> {
     }
 }
 
+/// An arm is written as its lengths, `{ "upper_arm": L1, "forearm": L2 }`, and read back
+/// through [`Arm::new`]'s checks, so a file cannot make an arm `new` would refuse.
+#[cfg(feature = "serde")]
+mod lengths {
+    use super::{Arm, Real};
+
+    #[derive(serde::Serialize, serde::Deserialize)]
+    struct Lengths<T> {
+        upper_arm: T,
+        forearm: T,
+    }
+
+    impl<T: Real + serde::Serialize> serde::Serialize for Arm<T> {
+        fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+            Lengths { upper_arm: self.upper_arm(), forearm: self.forearm() }.serialize(serializer)
+        }
+    }
+
+    impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for Arm<T> {
+        fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            let lengths = Lengths::<T>::deserialize(deserializer)?;
+            Arm::new(lengths.upper_arm, lengths.forearm).map_err(serde::de::Error::custom)
+        }
+    }
+}
+
 /// The joint rotations of a solved arm: the shoulder's three degrees of freedom and the
 /// elbow's hinge (`elbow = from_rotation_x(θ4)`, `θ4 ∈ [0, π]`). `ik::ArmPose` holds
 /// `glam::Quat`s, `ik::DArmPose` `glam::DQuat`s.
@@ -49,6 +75,7 @@ impl<T: Real> core::fmt::Debug for Arm<T> {
 /// # Ok::<(), ik::IkError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[repr(C)]
 pub struct ArmPose<Q> {
     /// The shoulder's rotation (unit up to rounding, `w ≥ 0`).
@@ -71,6 +98,7 @@ pub struct ArmPose<Q> {
 /// # Ok::<(), ik::IkError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ArmPose7<Q> {
     /// The shoulder's rotation (unit, `w ≥ 0`).
     pub shoulder: Q,

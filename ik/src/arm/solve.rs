@@ -94,7 +94,27 @@ fn largest<T: Real>(v: [T; 3]) -> T {
 /// A distance as `f64` for [`IkError`], by its shortest decimal form (so an f32 `0.1` reads
 /// `0.1`, not `0.10000000149011612`).
 fn widen<T: Real>(x: T) -> f64 {
-    x.to_string().parse().unwrap_or(x.into())
+    /// A stack buffer to print into (`no_std` has no `String`); a value too long for it is
+    /// widened exactly instead.
+    struct Buffer {
+        bytes: [u8; 64],
+        len: usize,
+    }
+    impl core::fmt::Write for Buffer {
+        fn write_str(&mut self, s: &str) -> core::fmt::Result {
+            let end = self.len + s.len();
+            self.bytes.get_mut(self.len..end).ok_or(core::fmt::Error)?.copy_from_slice(s.as_bytes());
+            self.len = end;
+            Ok(())
+        }
+    }
+    let mut buffer = Buffer { bytes: [0; 64], len: 0 };
+    match core::fmt::Write::write_fmt(&mut buffer, format_args!("{x}")) {
+        Ok(()) => {
+            core::str::from_utf8(&buffer.bytes[..buffer.len]).ok().and_then(|s| s.parse().ok()).unwrap_or(x.into())
+        }
+        Err(_) => x.into(),
+    }
 }
 
 /// The same rotation with `w ≥ 0`, unit.

@@ -26,6 +26,7 @@ pub(crate) const MAX_LANES: usize = 16;
 
 /// The first target of a batch that could not be solved, and why.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct BatchError {
     /// Its index in the batch.
     pub index: usize,
@@ -39,7 +40,7 @@ impl fmt::Display for BatchError {
     }
 }
 
-impl std::error::Error for BatchError {}
+impl core::error::Error for BatchError {}
 
 /// What the batch needs of an arm (implemented beside [`Arm`], for both precisions).
 pub(crate) trait BatchArm {

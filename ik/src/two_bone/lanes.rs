@@ -645,7 +645,7 @@ pub(crate) mod tests {
     fn common_jobs_are_solved_on_the_lanes() {
         common_jobs_are_solved_on::<wide::f32x8>();
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
+        if crate::batch::avx::level().is_some() {
             let jobs = common_jobs(64);
             let mut lanes = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];
             // Through the AVX lanes: the same as the portable ones (to rounding: FMA builds).

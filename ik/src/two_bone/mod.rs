@@ -65,6 +65,7 @@ fn constant<T: Real>(value: f64) -> T {
 /// # Ok::<(), ik::IkError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[repr(C)]
 pub struct TwoBoneIk<M, V, T> {
     /// Model-space transform of the start joint (shoulder, hip).
@@ -94,6 +95,7 @@ pub struct TwoBoneIk<M, V, T> {
 /// joint's local rotation (`local_start * start`, `local_mid * mid`), as ozz's.
 /// `ik::TwoBoneCorrection` holds `glam::Quat`s, `ik::DTwoBoneCorrection` `glam::DQuat`s.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TwoBoneCorrection<Q> {
     /// The start joint's correction (unit, `w ≥ 0`).
     pub start: Q,

@@ -67,6 +67,7 @@ pub(crate) enum Level {
 }
 
 /// The best [`Level`] this CPU runs, `None` without AVX2 (`std` caches the detection).
+#[cfg(feature = "std")]
 pub(crate) fn level() -> Option<Level> {
     if !std::is_x86_feature_detected!("avx2") {
         None
@@ -74,6 +75,20 @@ pub(crate) fn level() -> Option<Level> {
         Some(Level::Avx512Vl)
     } else {
         Some(Level::Avx2)
+    }
+}
+
+/// The best [`Level`] the build targets: without `std` there is no run-time detection, so
+/// the AVX lanes run where the build enables them (`-C target-feature=+avx2` or a
+/// `target-cpu` that has it).
+#[cfg(not(feature = "std"))]
+pub(crate) fn level() -> Option<Level> {
+    if cfg!(all(target_feature = "avx512f", target_feature = "avx512vl")) {
+        Some(Level::Avx512Vl)
+    } else if cfg!(target_feature = "avx2") {
+        Some(Level::Avx2)
+    } else {
+        None
     }
 }
 
