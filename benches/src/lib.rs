@@ -11,6 +11,7 @@
 //! - [`clifford_types`]: the `ik` block's algorithm on the `clifford` crate's generated CGA
 //!   types (Gaigen 2's role in the paper).
 //! - [`dense_ga`]: the same on `clifford`'s run-time 32-blade multivector.
+//! - [`srs`]: the 7-DOF SRS rows, `ik::Srs` against the `k` crate's Jacobian IK.
 #![forbid(unsafe_code)]
 
 pub mod clifford_types;
@@ -19,6 +20,7 @@ pub mod dense_ga;
 pub mod glam_by_hand;
 pub mod natural;
 pub mod peers;
+pub mod srs;
 pub mod timing;
 pub mod two_bone;
 
@@ -32,10 +34,10 @@ pub const L2: f64 = 1.3;
 pub const TARGETS: usize = 1024;
 
 /// SplitMix64: a fixed, seeded stream of inputs (the same on every machine and run).
-struct SplitMix64(u64);
+pub(crate) struct SplitMix64(pub(crate) u64);
 
 impl SplitMix64 {
-    fn next_f64(&mut self) -> f64 {
+    pub(crate) fn next_f64(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);

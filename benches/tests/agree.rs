@@ -92,7 +92,7 @@ fn the_parallel_batch_solves_many_inputs_like_ik() {
 #[test]
 fn no_timing_loop_outside_the_timing_module() {
     let root = env!("CARGO_MANIFEST_DIR");
-    for file in ["benches/ik.rs", "examples/min_time.rs", "examples/profile_solve.rs"] {
+    for file in ["benches/ik.rs", "benches/srs.rs", "examples/min_time.rs", "examples/profile_solve.rs"] {
         let source = std::fs::read_to_string(format!("{root}/{file}")).unwrap();
         for pattern in [
             "b.iter(",
@@ -176,4 +176,62 @@ fn the_two_bone_rows_write_every_correction_like_solve() {
     let mut check = Check { jobs: benches::two_bone::jobs(benches::TARGETS), seen: Vec::new() };
     benches::two_bone::each(&mut check);
     assert_eq!(check.seen, ["two_bone", "two_bone_many"]);
+}
+
+/// The SRS rows write what they are timed for: `srs_solve` the joints that made each pose,
+/// `srs_feasible_arm_angles` sets holding those joints' arm angle, `srs_solve_nearest` a
+/// closing solution for every pose, and the `k` peer closing solutions or NaN (never a wrong
+/// answer).
+#[test]
+fn the_srs_rows_write_what_they_are_timed_for() {
+    use benches::srs::{self, KPeer, SuccessRates};
+    use glam::DAffine3;
+    use ik::{ArmAngles, Configuration, Srs};
+
+    struct Solves(Vec<[f64; 7]>, Vec<(f64, Configuration)>);
+    impl Visitor<DAffine3, (f64, Configuration), [f64; 7]> for Solves {
+        fn visit(
+            &mut self,
+            name: &'static str,
+            mut solve_all: impl FnMut(&[DAffine3], &[(f64, Configuration)], &mut [[f64; 7]]),
+        ) {
+            let arm = Srs::kuka_iiwa7();
+            let poses: Vec<_> = self.0.iter().map(|q| arm.forward(q)).collect();
+            let mut out = vec![[f64::NAN; 7]; poses.len()];
+            solve_all(&poses, &self.1, &mut out);
+            for (q, solved) in self.0.iter().zip(&out) {
+                assert!(q.iter().zip(solved).all(|(a, b)| (a - b).abs() < 1e-9), "{name}: {solved:?} for {q:?}");
+            }
+        }
+    }
+    struct Feasible(Vec<[f64; 7]>);
+    impl Visitor<DAffine3, Configuration, Option<ArmAngles>> for Feasible {
+        fn visit(
+            &mut self,
+            name: &'static str,
+            mut solve_all: impl FnMut(&[DAffine3], &[Configuration], &mut [Option<ArmAngles>]),
+        ) {
+            let arm = Srs::kuka_iiwa7();
+            let poses: Vec<_> = self.0.iter().map(|q| arm.forward(q)).collect();
+            let configs: Vec<_> = self.0.iter().map(|q| arm.configuration(q)).collect();
+            let mut out = vec![None; poses.len()];
+            solve_all(&poses, &configs, &mut out);
+            for (q, angles) in self.0.iter().zip(&out) {
+                assert!(angles.expect("a set").contains(arm.arm_angle(q)), "{name}: {angles:?} for {q:?}");
+            }
+        }
+    }
+
+    let arm = Srs::kuka_iiwa7();
+    let inputs = srs::random(64);
+    let angles = inputs.joints.iter().map(|q| (arm.arm_angle(q), arm.configuration(q))).collect();
+    srs::each_solve(&arm, &mut Solves(inputs.joints.clone(), angles));
+    srs::each_feasible(&arm, &mut Feasible(inputs.joints.clone()));
+    for inputs in [inputs, srs::trajectory(64)] {
+        let mut rates = SuccessRates { arm, inputs: &inputs, rates: Vec::new() };
+        srs::each_nearest(&arm, &KPeer::new(), &mut rates);
+        assert_eq!(rates.rates[0], ("srs_solve_nearest", 64, 64, 64));
+        let (name, closed, answered, _) = rates.rates[1];
+        assert_eq!((name, closed), ("k_jacobian", answered));
+    }
 }

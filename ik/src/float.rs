@@ -19,6 +19,7 @@ pub(crate) trait Float: Sized {
     fn hypot(self, other: Self) -> Self;
     fn powi(self, n: i32) -> Self;
     fn rem_euclid(self, rhs: Self) -> Self;
+    fn ceil(self) -> Self;
 }
 
 #[cfg(feature = "std")]
@@ -64,6 +65,10 @@ macro_rules! float {
             #[inline(always)]
             fn rem_euclid(self, rhs: Self) -> Self {
                 <$t>::rem_euclid(self, rhs)
+            }
+            #[inline(always)]
+            fn ceil(self) -> Self {
+                <$t>::ceil(self)
             }
         }
     };
@@ -118,6 +123,10 @@ macro_rules! float {
                 } else {
                     r
                 }
+            }
+            #[inline(always)]
+            fn ceil(self) -> Self {
+                libm::Libm::<$t>::ceil(self)
             }
         }
     };

@@ -19,6 +19,7 @@ mod kernel;
 mod limits;
 mod real;
 mod sin_cos;
+mod srs;
 mod two_bone;
 
 pub mod generic {
@@ -48,6 +49,9 @@ pub use batch::{BatchError, BestLanes};
 pub use error::IkError;
 pub use limits::SwivelRanges;
 pub use real::Real;
+#[cfg(feature = "urdf")]
+pub use srs::UrdfError;
+pub use srs::{ArmAngles, Configuration, Srs, SrsBatchError, SrsError};
 pub use two_bone::BestJobLanes;
 
 /// The `f32` arm solver (see [`generic::Arm`] for its methods).

@@ -9,6 +9,21 @@ fn round_trip<T: serde::Serialize + serde::de::DeserializeOwned + PartialEq + co
     json
 }
 
+/// A straight arm along +X bending to reach (1, 1, 0).
+fn straight_arm_job() -> ik::TwoBoneIk {
+    ik::TwoBoneIk {
+        start: Mat4::IDENTITY,
+        mid: Mat4::from_translation(Vec3::X),
+        end: Mat4::from_translation(2.0 * Vec3::X),
+        target: Vec3::new(1.0, 1.0, 0.0),
+        pole: Vec3::Y,
+        mid_axis: Vec3::Z,
+        twist: 0.0,
+        soften: 1.0,
+        weight: 1.0,
+    }
+}
+
 #[test]
 fn an_arm_is_written_as_its_lengths_and_read_through_its_checks() {
     let json = round_trip(ik::Arm::new(1.4, 1.3).unwrap());
@@ -39,17 +54,7 @@ fn limits_and_two_bone_jobs_round_trip() {
         shoulder_twist: Some((-1.5, 1.5)),
     };
     round_trip(limits);
-    let job = ik::TwoBoneIk {
-        start: Mat4::IDENTITY,
-        mid: Mat4::from_translation(Vec3::X),
-        end: Mat4::from_translation(2.0 * Vec3::X),
-        target: Vec3::new(1.0, 1.0, 0.0),
-        pole: Vec3::Y,
-        mid_axis: Vec3::Z,
-        twist: 0.25,
-        soften: 0.9,
-        weight: 1.0,
-    };
+    let job = ik::TwoBoneIk { twist: 0.25, soften: 0.9, ..straight_arm_job() };
     let json = round_trip(job);
     let back: ik::TwoBoneIk = serde_json::from_str(&json).unwrap();
     assert_eq!(back.solve().unwrap(), job.solve().unwrap());
@@ -59,20 +64,25 @@ fn limits_and_two_bone_jobs_round_trip() {
 #[test]
 fn a_job_read_with_bad_numbers_is_still_a_typed_error() {
     // JSON has no NaN: a null weight does not parse, a huge one parses and is rejected by the solve.
-    let job = ik::TwoBoneIk {
-        start: Mat4::IDENTITY,
-        mid: Mat4::from_translation(Vec3::X),
-        end: Mat4::from_translation(2.0 * Vec3::X),
-        target: Vec3::new(1.0, 1.0, 0.0),
-        pole: Vec3::Y,
-        mid_axis: Vec3::Z,
-        twist: 0.0,
-        soften: 1.0,
-        weight: 1.0,
-    };
+    let job = straight_arm_job();
     let json = serde_json::to_string(&job).unwrap();
     assert!(serde_json::from_str::<ik::TwoBoneIk>(&json.replace(r#""weight":1.0"#, r#""weight":null"#)).is_err());
     let huge: ik::TwoBoneIk = serde_json::from_str(&json.replace(r#""weight":1.0"#, r#""weight":1e39"#)).unwrap();
     assert_eq!(huge.solve(), Err(ik::IkError::NonFinite));
     round_trip(ik::IkError::OutsideLimits);
+}
+
+#[test]
+fn a_robot_arm_round_trips_and_is_checked_when_solved() {
+    let arm = ik::Srs::kuka_iiwa7().with_tool(glam::DAffine3::from_translation(DVec3::new(0.0, 0.0, 0.1)));
+    let json = round_trip(arm);
+    let back: ik::Srs = serde_json::from_str(&json).unwrap();
+    let q = [0.1, 0.5, -0.2, 1.1, 0.3, -0.7, 0.4];
+    assert_eq!(back.forward(&q), arm.forward(&q));
+    round_trip(ik::Configuration::new(true, false, true));
+    // A file with a negative length reads, and every solve refuses it with the typed error.
+    let bad: ik::Srs =
+        serde_json::from_str(&json.replacen(r#""shoulder_elbow":0.4"#, r#""shoulder_elbow":-0.4"#, 1)).unwrap();
+    let error = bad.solve(arm.forward(&q), 0.0, ik::Configuration::new(true, true, true)).unwrap_err();
+    assert!(matches!(error, ik::SrsError::InvalidLength { .. }), "{error:?}");
 }
