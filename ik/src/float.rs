@@ -3,7 +3,10 @@
 //! Code calls them as methods. With `std` the inherent methods are found first; without it
 //! (and outside the crate's own unit tests, which link `std`) a file imports this trait:
 //! `#[cfg(not(any(feature = "std", test)))] use crate::float::Float as _;`.
-//! Generic code over [`Real`](crate::Real) reaches them through `Real`'s bounds.
+//! Generic code over [`Real`](crate::Real) reaches them through `Real`'s bounds. Also here:
+//! [`wrap`], the angle in (−π, π] the joint-limit and SRS solvers both read angles into.
+
+use core::f64::consts::PI;
 
 /// `std`'s float functions, for `f32` and `f64`.
 // With `std` only the calls by path (`Float::powi(x, n)`) use it; the inherent methods win.
@@ -134,3 +137,14 @@ macro_rules! float {
 
 float!(f32);
 float!(f64);
+
+/// `x` in (−π, π].
+#[inline]
+pub(crate) fn wrap(x: f64) -> f64 {
+    let y = x.rem_euclid(2.0 * PI);
+    if y > PI {
+        y - 2.0 * PI
+    } else {
+        y
+    }
+}

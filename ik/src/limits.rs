@@ -8,6 +8,7 @@ use core::f64::consts::PI;
 use glam::{DQuat, DVec3};
 
 use crate::arm::{Arm, ArmPose};
+use crate::float::wrap;
 #[cfg(not(any(feature = "std", test)))]
 use crate::float::Float as _;
 use crate::real::Real;
@@ -46,16 +47,6 @@ impl PartialEq for SwivelRanges {
 impl core::fmt::Debug for SwivelRanges {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_tuple("SwivelRanges").field(&self.intervals()).finish()
-    }
-}
-
-/// `x` in (−π, π].
-fn wrap(x: f64) -> f64 {
-    let y = x.rem_euclid(2.0 * PI);
-    if y > PI {
-        y - 2.0 * PI
-    } else {
-        y
     }
 }
 

@@ -1,27 +1,15 @@
 //! `serde` round trips of the data types through JSON, and the checks on what is read back.
 #![cfg(feature = "serde")]
 
-use glam::{DVec3, Mat4, Quat, Vec3};
+use glam::{DVec3, Quat, Vec3};
+
+mod common;
+use common::straight_arm_job;
 
 fn round_trip<T: serde::Serialize + serde::de::DeserializeOwned + PartialEq + core::fmt::Debug>(value: T) -> String {
     let json = serde_json::to_string(&value).unwrap();
     assert_eq!(serde_json::from_str::<T>(&json).unwrap(), value, "{json}");
     json
-}
-
-/// A straight arm along +X bending to reach (1, 1, 0).
-fn straight_arm_job() -> ik::TwoBoneIk {
-    ik::TwoBoneIk {
-        start: Mat4::IDENTITY,
-        mid: Mat4::from_translation(Vec3::X),
-        end: Mat4::from_translation(2.0 * Vec3::X),
-        target: Vec3::new(1.0, 1.0, 0.0),
-        pole: Vec3::Y,
-        mid_axis: Vec3::Z,
-        twist: 0.0,
-        soften: 1.0,
-        weight: 1.0,
-    }
 }
 
 #[test]

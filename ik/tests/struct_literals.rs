@@ -4,29 +4,18 @@
 //! `T::Vec3`, made rustc 1.95 fail with an internal error on a struct update inside a
 //! closure; the data types' fields are plain type parameters so that this compiles.)
 
-use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
+use glam::{DMat4, DQuat, DVec3, Quat, Vec3};
 use ik::{
     ArmPose, ArmPose7, Cone, DArmPose, DCone, DJointLimits, DLimitedPose, DTwoBoneCorrection, DTwoBoneIk, JointLimits,
     LimitedPose, TwoBoneCorrection, TwoBoneIk,
 };
 
-fn job() -> TwoBoneIk {
-    TwoBoneIk {
-        start: Mat4::IDENTITY,
-        mid: Mat4::from_translation(Vec3::X),
-        end: Mat4::from_translation(2.0 * Vec3::X),
-        target: Vec3::new(1.0, 1.0, 0.0),
-        pole: Vec3::Y,
-        mid_axis: Vec3::Z,
-        twist: 0.0,
-        soften: 1.0,
-        weight: 1.0,
-    }
-}
+mod common;
+use common::straight_arm_job;
 
 #[test]
 fn two_bone_jobs_are_updated_inside_closures() {
-    let job = job();
+    let job = straight_arm_job();
     let jobs: Vec<TwoBoneIk> =
         (0..8).map(|i| TwoBoneIk { target: Vec3::new(1.0, 1.0, 0.1 * i as f32), ..job }).collect();
     let mut out = vec![TwoBoneCorrection { start: Quat::NAN, mid: Quat::NAN, reached: false }; jobs.len()];

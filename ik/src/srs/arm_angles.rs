@@ -16,6 +16,16 @@ use super::{sign, Configuration, Srs, SrsError};
 #[cfg(not(any(feature = "std", test)))]
 use crate::float::Float as _;
 
+/// `psi` in [−π, π), the range the intervals are sorted on.
+fn wrap_below_pi(psi: f64) -> f64 {
+    let p = psi.rem_euclid(2.0 * PI);
+    if p >= PI {
+        p - 2.0 * PI
+    } else {
+        p
+    }
+}
+
 /// The most intervals an [`ArmAngles`] holds: the 32 boundary roots of four `atan2` and two
 /// `acos` joints cut the circle into at most 33 arcs, at most 17 of them feasible and apart.
 pub const MAX_INTERVALS: usize = 17;
@@ -90,8 +100,7 @@ impl ArmAngles {
         if !psi.is_finite() {
             return false;
         }
-        let p = psi.rem_euclid(2.0 * PI);
-        let p = if p >= PI { p - 2.0 * PI } else { p };
+        let p = wrap_below_pi(psi);
         self.intervals().iter().any(|&(lo, hi)| (lo <= p && p <= hi) || (p == -PI && hi >= PI))
     }
 
@@ -110,8 +119,7 @@ impl ArmAngles {
         if !psi.is_finite() {
             return None;
         }
-        let p = psi.rem_euclid(2.0 * PI);
-        let p = if p >= PI { p - 2.0 * PI } else { p };
+        let p = wrap_below_pi(psi);
         let around = |a: f64| {
             let d = (p - a).abs();
             d.min(2.0 * PI - d)

@@ -11,6 +11,7 @@ use core::f64::consts::PI;
 use glam::{DAffine3, DMat3, DVec3};
 
 use super::{sign, Configuration, Srs, SrsError};
+use crate::float::wrap;
 #[cfg(not(any(feature = "std", test)))]
 use crate::float::Float as _;
 use crate::srs::elbow::{elbow_circle, elbow_point};
@@ -71,17 +72,6 @@ pub(crate) fn angle_about(rel: &DMat3, n: DVec3) -> f64 {
         angle
     } else {
         0.0
-    }
-}
-
-/// `x` in (−π, π].
-#[inline]
-pub(crate) fn wrap(x: f64) -> f64 {
-    let y = x.rem_euclid(2.0 * PI);
-    if y > PI {
-        y - 2.0 * PI
-    } else {
-        y
     }
 }
 
